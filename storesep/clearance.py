@@ -17,6 +17,7 @@ and python-fcl only.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import fcl
@@ -97,6 +98,29 @@ class Clearance:
         self._store_r = max(float(np.linalg.norm(b.center_ft) + np.linalg.norm(b.half_extent_ft))
                             for b in self.store_boxes)
         self._cg = np.zeros(3)
+        # The store boxes' placement in one stacked product per pose (place_store runs in the
+        # coupler's loop: per-box numpy calls cost more than the FCL queries they serve).
+        self._box_to_s = np.array([b.parent_to_box.T for b in self.store_boxes])
+        self._box_c = np.array([b.center_ft for b in self.store_boxes])
+        # The same parts as floats, for one part's sphere bound without numpy's per-call cost.
+        self._part_f = [(tuple(p.center_ft.tolist()), tuple(p.parent_to_box.ravel().tolist()),
+                         tuple(p.half_extent_ft.tolist())) for p in parts]
+
+    @property
+    def store_radius_ft(self) -> float:
+        """Radius of the sphere about the store CG that holds all the store's boxes."""
+        return self._store_r
+
+    def sphere_bound(self, i: int, r_cg_a_ft) -> float:
+        """A lower bound on the store's distance to part i: the store CG's distance to the part
+        box less the store's radius (negative when the CG is that close). Pose-independent."""
+        (cx, cy, cz), m, (hx, hy, hz) = self._part_f[i]
+        dx, dy, dz = r_cg_a_ft[0] - cx, r_cg_a_ft[1] - cy, r_cg_a_ft[2] - cz
+        ox = abs(m[0] * dx + m[1] * dy + m[2] * dz) - hx
+        oy = abs(m[3] * dx + m[4] * dy + m[5] * dz) - hy
+        oz = abs(m[6] * dx + m[7] * dy + m[8] * dz) - hz
+        ox, oy, oz = max(ox, 0.0), max(oy, 0.0), max(oz, 0.0)
+        return (ox * ox + oy * oy + oz * oz) ** 0.5 - self._store_r
 
     @property
     def store_box(self) -> Box:
@@ -104,16 +128,23 @@ class Clearance:
 
     def place_store(self, r_cg_a_ft: np.ndarray, a_to_s: np.ndarray) -> None:
         """Store CG position in aircraft body axes and the aircraft-to-store rotation."""
-        s_to_a = a_to_s.T
+        a_to_s = np.asarray(a_to_s, float)
         self._cg = np.asarray(r_cg_a_ft, float)
-        for box, obj in zip(self.store_boxes, self._store_objs):
-            obj.setTransform(_transform(s_to_a @ box.parent_to_box.T, r_cg_a_ft + s_to_a @ box.center_ft))
+        rotations = np.matmul(a_to_s.T, self._box_to_s)  # box axes -> aircraft axes, C-contiguous
+        translations = self._cg + self._box_c @ a_to_s
+        for obj, rot, tr in zip(self._store_objs, rotations, translations):
+            obj.setTransform(fcl.Transform(rot, tr))
 
     def part_distance(self, i: int) -> float:
         """Signed distance of the store (its nearest box) to part i at the placed pose."""
-        obj = self._part_objs[i]
+        obj, req, distance, result = self._part_objs[i], self._dreq, fcl.distance, fcl.DistanceResult
         # A new result per query: a reused DistanceResult keeps the minimum ever seen.
-        return min(float(fcl.distance(so, obj, self._dreq, fcl.DistanceResult())) for so in self._store_objs)
+        best = np.inf
+        for so in self._store_objs:
+            d = distance(so, obj, req, result())
+            if d < best:
+                best = d
+        return float(best)
 
     def nearest(self, skip=()) -> PartDistance:
         """The nearest part: exact distances, queried in the order of cheap lower bounds (CG to
@@ -150,57 +181,79 @@ class ClearanceMonitor:
     have moved relative to the aircraft: the sum over steps of MARGIN (|v_rel| + |w_rel| R) dt,
     R the largest radius of the store's boxes from its CG (the caller accumulates it). A part is
     queried only when that lower bound could make it a new minimum (or a contact); every query
-    is an exact FCL distance. The result equals querying every part every step, at a fraction
-    of the cost once the store is clear.
+    is an exact FCL distance, or, for a part far from the store's CG, the cheap bound of
+    ``Clearance.sphere_bound``, which can only settle that the part is not near. The result
+    equals querying every part every step (tests/test_clearance_monitor.py), at a fraction of
+    the cost once the store is clear.
+
+    The bounds are kept as expiry values on the cumulative travel T: part i's lower bound is
+    ``expiry[i] - T``, so a call touches only the parts whose bound has run out (plain floats:
+    for ~30 parts numpy's per-call cost exceeds the arithmetic).
     """
 
     MARGIN = 1.25  # on the per-step travel bound, for the speed change within a step
 
     def __init__(self, clearance: Clearance):
         self.c = clearance
-        self.radius_ft = max(float(np.linalg.norm(b.center_ft) + np.linalg.norm(b.half_extent_ft))
-                             for b in clearance.store_boxes)
-        self.lower_bound = np.full(len(clearance.parts), -np.inf)  # unknown: query
-        self.min_distance_ft = np.inf
+        self.radius_ft = clearance.store_radius_ft
+        n = len(clearance.parts)
+        self._expiry = [-math.inf] * n  # unknown: query
+        self._travel_ft = 0.0
+        self._skipped = [False] * n
+        self.min_distance_ft = math.inf
         self.min_part = -1
         self.queries = 0
         # How much travel the bounds allow before any part could need a query (the caller
         # accumulates the travel and calls step once it reaches this).
-        self._slack = -np.inf
+        self._slack = -math.inf
 
     @property
     def slack_ft(self) -> float:
         """How far the store's points may move before any part could need a query."""
         return self._slack
 
+    @property
+    def lower_bound(self) -> list[float]:
+        """Each part's current lower bound on its distance (ft)."""
+        return [e - self._travel_ft for e in self._expiry]
+
     def step(self, r_cg_a_ft, a_to_s, travel_ft, skip_mask=None):
         """The store has moved at most ``travel_ft`` (relative to the aircraft) since the last
         call: query what must be queried at this pose. Returns (contact part indices, whether
         the minimum distance fell); ``min_distance_ft``/``min_part`` hold the minimum so far
         over the counted parts. ``skip_mask`` marks parts not counted now."""
-        self.lower_bound -= travel_ft
+        self._travel_ft = travel = self._travel_ft + travel_ft
+        skipped = self._skipped if skip_mask is None else [bool(b) for b in skip_mask]
+        expiry = self._expiry
         threshold = max(self.min_distance_ft, 0.0)
-        need = self.lower_bound <= threshold
-        if skip_mask is not None:
-            need &= ~skip_mask
-        idx = np.flatnonzero(need)
+        limit = travel + threshold
+        exact = []
+        for i, e in enumerate(expiry):
+            if e <= limit and not skipped[i]:
+                # A part far from the store's CG is settled by the cheap sphere bound; only the
+                # others go to FCL.
+                b = self.c.sphere_bound(i, r_cg_a_ft)
+                if b > threshold:
+                    expiry[i] = b + travel
+                else:
+                    exact.append(i)
         contacts, fell = [], False
-        if idx.size:
+        if exact:
             self.c.place_store(r_cg_a_ft, a_to_s)
-            for i in idx:
+            for i in exact:
                 d = self.c.part_distance(i)
                 self.queries += 1
-                self.lower_bound[i] = d
+                expiry[i] = d + travel
                 if d <= 0.0:
-                    contacts.append(int(i))
+                    contacts.append(i)
                 if d < self.min_distance_ft:
-                    self.min_distance_ft, self.min_part, fell = d, int(i), True
+                    self.min_distance_ft, self.min_part, fell = d, i, True
         threshold = max(self.min_distance_ft, 0.0)
-        counted = self.lower_bound if skip_mask is None else self.lower_bound[~skip_mask]
-        self._slack = float(counted.min()) - threshold if counted.size else np.inf
+        counted = [e for e, s in zip(expiry, skipped) if not s]
+        self._slack = min(counted) - travel - threshold if counted else math.inf
         return contacts, fell
 
     def reset_part(self, i: int) -> None:
         """Make part i be queried at the next step (e.g. when it starts to count)."""
-        self.lower_bound[i] = -np.inf
-        self._slack = -np.inf
+        self._expiry[i] = -math.inf
+        self._slack = -math.inf

@@ -1,0 +1,97 @@
+"""The coupler's clearance monitor (conservative advancement, sphere bounds for far parts) gives
+what querying every part at every step gives: the same running minimum distance at every step,
+the same part and time of the minimum, the same first contact.
+
+The reference here is the brute force: an exact FCL distance to every counted part at every
+step, through the same coupler loop (the monitor class is swapped, nothing else)."""
+
+import math
+
+import pytest
+
+import storesep.release as release
+from storesep.clearance import ClearanceMonitor
+from storesep.paths import SCRIPTS_DIR
+from storesep.scenario import read_scenario
+
+CRUISE = SCRIPTS_DIR / "seed" / "seed_cruise_m080_h10k.xml"
+TURN = SCRIPTS_DIR / "seed" / "seed_turn_m090_h20k_phi75.xml"
+
+
+class _Recording:
+    """Keeps the monitor instances a release builds, to read their running minimum."""
+
+    def __init__(self):
+        self.monitors = []
+
+
+class BruteMonitor:
+    """Every counted part, exact, every step."""
+
+    def __init__(self, clearance):
+        self.c = clearance
+        self.radius_ft = clearance.store_radius_ft
+        self.min_distance_ft = math.inf
+        self.min_part = -1
+        self.queries = 0
+        self.slack_ft = -math.inf  # the coupler calls step every step
+
+    MARGIN = ClearanceMonitor.MARGIN
+
+    def step(self, r_cg_a_ft, a_to_s, travel_ft, skip_mask=None):
+        self.c.place_store(r_cg_a_ft, a_to_s)
+        contacts, fell = [], False
+        for i in range(len(self.c.parts)):
+            if skip_mask is not None and skip_mask[i]:
+                continue
+            d = self.c.part_distance(i)
+            self.queries += 1
+            if d <= 0.0:
+                contacts.append(i)
+            if d < self.min_distance_ft:
+                self.min_distance_ft, self.min_part, fell = d, i, True
+        return contacts, fell
+
+    def reset_part(self, i):
+        pass
+
+
+def _fly(monkeypatch, scn, monitor_cls):
+    rec = _Recording()
+
+    class Kept(monitor_cls):
+        def __init__(self, clearance):
+            super().__init__(clearance)
+            rec.monitors.append(self)
+
+    running = []
+    monkeypatch.setattr(release, "ClearanceMonitor", Kept)
+    res = release.run_release(scn, history_every_s=None,
+                              progress=lambda k, n: running.append(rec.monitors[-1].min_distance_ft))
+    monkeypatch.setattr(release, "ClearanceMonitor", ClearanceMonitor)
+    return res, running, rec.monitors[-1]
+
+
+@pytest.mark.parametrize("scn", [
+    read_scenario(CRUISE),
+    # A 75 deg turn at Mach 0.9: the store swings across the aircraft's axes.
+    read_scenario(TURN),
+    # Weak ejectors: the store lingers under the wing after the stroke.
+    read_scenario(CRUISE).with_(ejector_force_lbf={"fwd": 400.0, "aft": 400.0}, run_time_s=1.5),
+    # Reversed ejectors: contact (tests/test_release.py checks part and time by hand).
+    read_scenario(CRUISE).with_(ejector_force_lbf={"fwd": -2400.0, "aft": -9600.0}, run_time_s=0.5,
+                                coupling="seed"),
+], ids=["cruise", "turn75", "weak-ejectors", "reversed-ejectors"])
+def test_monitor_equals_querying_every_part_every_step(monkeypatch, scn):
+    fast, fast_running, fast_monitor = _fly(monkeypatch, scn, ClearanceMonitor)
+    brute, brute_running, brute_monitor = _fly(monkeypatch, scn, BruteMonitor)
+    assert fast.verdict == brute.verdict and fast.reason == brute.reason
+    for key in ("min_miss_distance_ft", "min_miss_part", "min_miss_time_s", "first_contact_time_s",
+                "first_contact_part"):
+        assert fast.metrics[key] == brute.metrics[key], key
+    # The same exact distances at the same poses: the running minimum agrees at every step.
+    assert fast_running == brute_running
+    # ...for a fraction of the queries (the point of the monitor): measured 0.15 % over a
+    # clear run, 9 % for the contact within 0.07 s, while the store is still near the wing.
+    print(f"exact queries: {fast_monitor.queries} monitor, {brute_monitor.queries} brute force")
+    assert fast_monitor.queries < 0.15 * brute_monitor.queries
