@@ -6,41 +6,56 @@ clearance, recording) as a ratio to the two bare JSBSim steps, measured in the s
 Target (issue 5): ratio at most 2.0. The last line ends in the ratio.
 """
 
+import statistics
 import sys
 import time
 from pathlib import Path
 
 from storesep.paths import SCRIPTS_DIR
+from storesep.relative import COMPILED
 from storesep.release import run_release
 from storesep.scenario import read_scenario
 
-BARE_STEPS = 3000
+BARE_STEPS = 1500
+ROUNDS = 11
+
+
+def _bare_steps_s(fdm) -> float:
+    t0 = time.perf_counter()
+    for _ in range(BARE_STEPS):
+        fdm.run()
+    return (time.perf_counter() - t0) / BARE_STEPS
 
 
 def main(argv):
     path = Path(argv[1]) if len(argv) > 1 else SCRIPTS_DIR / "seed" / "seed_cruise_m080_h10k.xml"
     scn = read_scenario(path)
-    best_coupled = float("inf")
-    for _ in range(3):
-        res = run_release(scn, keep_fdms=True)
-        best_coupled = min(best_coupled, res.info["loop_wall_s"] / res.info["loop_steps"])
+    # This machine's speed drifts by up to 2x over seconds (the same pure-Python loop: 137-241 ms),
+    # so both sides of the ratio are measured together: each round times the two bare steps just
+    # before and just after one coupled release, and forms its own ratio; the median over the
+    # rounds is the result. The bare steps are the same two FDMs the release flew (the store's
+    # grid tables included), so the ratio prices what the coupler adds: relative pose, grid
+    # inputs, ejectors, clearance, recording and the Python loop.
+    res = run_release(scn, keep_fdms=True)  # warm-up: imports, file caches
     fdm_a, fdm_s = res.info["fdms"]
-    bare = {}
-    for name, fdm in (("aircraft", fdm_a), ("store", fdm_s)):
-        best = float("inf")
-        for _ in range(3):
-            t0 = time.perf_counter()
-            for _ in range(BARE_STEPS):
-                fdm.run()
-            best = min(best, (time.perf_counter() - t0) / BARE_STEPS)
-        bare[name] = best
-    two_bare = bare["aircraft"] + bare["store"]
-    print(f"scenario: {path.name}, dt {scn.dt_s:.6g} s, {res.info['loop_steps']} coupled steps")
-    print(f"bare aircraft step  {bare['aircraft'] * 1e6:8.2f} us")
-    print(f"bare store step     {bare['store'] * 1e6:8.2f} us")
-    print(f"coupled step        {best_coupled * 1e6:8.2f} us (best of 3 runs)")
-    print(f"coupled step / two bare JSBSim steps: {best_coupled / two_bare:.2f}")
-
+    ratios, coupled_s, bare_s = [], [], []
+    for _ in range(ROUNDS):
+        before = _bare_steps_s(fdm_a) + _bare_steps_s(fdm_s)
+        res = run_release(scn, keep_fdms=True)
+        step = res.info["loop_wall_s"] / res.info["loop_steps"]
+        fdm_a, fdm_s = res.info["fdms"]
+        after = _bare_steps_s(fdm_a) + _bare_steps_s(fdm_s)
+        two_bare = 0.5 * (before + after)
+        ratios.append(step / two_bare)
+        coupled_s.append(step)
+        bare_s.append(two_bare)
+    kernel = "compiled (storesep._kernel)" if COMPILED else "Python (storesep.relative)"
+    print(f"scenario: {path.name}, dt {scn.dt_s:.6g} s, {res.info['loop_steps']} coupled steps, kinematics {kernel}")
+    print(f"two bare JSBSim steps: median {statistics.median(bare_s) * 1e6:.2f} us, fastest {min(bare_s) * 1e6:.2f} us")
+    print(f"coupled step:          median {statistics.median(coupled_s) * 1e6:.2f} us, fastest {min(coupled_s) * 1e6:.2f} us")
+    print(f"per-round ratios ({ROUNDS}): min {min(ratios):.2f}, max {max(ratios):.2f}; fastest/fastest "
+          f"{min(coupled_s) / min(bare_s):.2f}")
+    print(f"coupled step / two bare JSBSim steps (median of rounds): {statistics.median(ratios):.2f}")
 
 if __name__ == "__main__":
     main(sys.argv)

@@ -6,6 +6,11 @@ this kernel does the same algebra in floats in ~6 us against ~17 us with numpy a
 (benchmarks/coupled_step.py). ``tests/test_relative.py`` checks it against the numpy
 formulas of ``storesep.frames`` and ``storesep.release``.
 
+The compiled extension ``storesep._kernel`` (storesep/_kernel.c, built by ``pip install``
+where a C compiler is found) does the same in ~1 us; ``relative_state28`` and ``read`` below are
+its functions when it is there, this module's otherwise (``COMPILED`` tells which). Both give
+bit-identical results (tests/test_relative.py).
+
 A raw state is the 14 values ``release._Body.getters`` reads: ECEF x, y, z (ft); body u, v, w
 relative to ECEF (ft/s); p, q, r (rad/s); geodetic latitude, longitude, phi, theta, psi (rad).
 Matrices are row-major 9-tuples.
@@ -70,3 +75,19 @@ def relative_state(xa, xs, carriage_b):
 def relative_state28(x, carriage_b):
     """``relative_state`` of the 28 values [aircraft raw state, store raw state]."""
     return relative_state(x, x[14:], carriage_b)
+
+
+def read_py(getters):
+    """Each getter's value (the coupler's property reads), as a list."""
+    return [g() for g in getters]
+
+
+relative_state28_py = relative_state28
+
+try:
+    from ._kernel import read, relative_state28  # noqa: F811  (the compiled twins)
+
+    COMPILED = True
+except ImportError:  # no compiler at install time: the same algebra in Python
+    read = read_py
+    COMPILED = False

@@ -26,7 +26,7 @@ from .clearance_model import load_clearance, pylon_name
 from .errors import InputError
 from .fdm import Props, body_offset_ft, new_fdm
 from .frames import body_ft_to_structural_in, dcm_to_euler321_deg_many, ecef_to_body, ecef_to_body_many
-from .relative import relative_state28
+from .relative import read as read_all, relative_state28
 from .geometry import load_geometry
 from .paths import AIRCRAFT_DIR
 from .placement import ecef_position, place
@@ -283,7 +283,7 @@ def run_release(scn: Scenario, history_every_s: float | None = 0.05, progress=No
     # inputs) and records the raw values; everything else is derived after the loop.
     for k in range(n_steps + 1):
         t = k * dt
-        x = [g() for g in g28]
+        x = read_all(g28)
         d_a, r_rel, a_to_s, v_rel, w_rel, (v_mag, w_mag) = relative_state28(x, carriage_b)
 
         # Clearance: the own pylon counts from the end of the stroke on. The monitor's fast path

@@ -1,6 +1,8 @@
 """The coupler's float kernel (storesep/relative.py) against the same kinematics written with
 numpy arrays: frames.ecef_to_body, the relative pose, velocity and rate."""
 
+import os
+
 import numpy as np
 import pytest
 
@@ -31,3 +33,48 @@ def test_float_kernel_equals_numpy_formulas(seed):
     assert np.allclose(np.array(m).reshape(3, 3), a_to_s, atol=1e-14)
     assert np.allclose(v, v_rel, atol=1e-9) and np.allclose(w, w_rel, atol=1e-14)
     assert vm == pytest.approx(np.linalg.norm(v_rel)) and wm == pytest.approx(np.linalg.norm(w_rel))
+
+
+# The compiled twins (storesep/_kernel.c): bit-identical to the Python kernel, not just close.
+from storesep import relative  # noqa: E402
+
+needs_compiled = pytest.mark.skipif(
+    not relative.COMPILED and not os.environ.get("STORESEP_REQUIRE_COMPILED"),
+    reason="storesep._kernel not built (no C compiler at install time)")
+
+
+def _random_state28(rng):
+    r_a = np.array([2.09e7, 0.0, 0.0]) + rng.uniform(-1e5, 1e5, 3)
+    xa = [*r_a, *rng.uniform(-900, 900, 3), *rng.uniform(-1, 1, 3), *rng.uniform(-1.5, 1.5, 2),
+          *rng.uniform(-3.2, 3.2, 3)]
+    xs = [*(r_a + rng.uniform(-50, 50, 3)), *rng.uniform(-900, 900, 3), *rng.uniform(-1, 1, 3),
+          *rng.uniform(-1.5, 1.5, 2), *rng.uniform(-3.2, 3.2, 3)]
+    return [float(v) for v in xa + xs]
+
+
+@needs_compiled
+def test_compiled_kernel_is_bit_identical_to_python():
+    assert relative.COMPILED, "STORESEP_REQUIRE_COMPILED is set but storesep._kernel did not build"
+    rng = np.random.default_rng(7)
+    for _ in range(2000):
+        x = _random_state28(rng)
+        cb = tuple(rng.uniform(-10, 10, 3).tolist())
+        assert relative.relative_state28(x, cb) == relative.relative_state28_py(x, cb)
+
+
+@needs_compiled
+def test_compiled_read_calls_every_getter_in_order():
+    values = [1.5, -2.0, 3.25]
+    assert relative.read([lambda v=v: v for v in values]) == values
+    assert relative.read(()) == []
+
+
+@needs_compiled
+def test_compiled_kernel_rejects_bad_input_like_python():
+    x = _random_state28(np.random.default_rng(1))
+    with pytest.raises(ValueError, match="need 28 values"):
+        relative.relative_state28(x[:20], (0.0, 0.0, 0.0))
+    with pytest.raises(TypeError):
+        relative.relative_state28(x[:27] + ["a"], (0.0, 0.0, 0.0))
+    with pytest.raises(ZeroDivisionError):
+        relative.read([lambda: 1 / 0])
