@@ -10,6 +10,13 @@
  *
  *   read(getters)                -> list of floats, each getter called with no arguments
  *   relative_state28(x, carriage_b) -> as relative.relative_state28
+ *   free_run(...)                -> the coupler's free-flight steps (release.py), see below
+ *
+ * free_run goes one step further than the kinematics: it is release.py's loop body for the steps
+ * where nothing but the kinematics, recording and grid inputs happens (most of a release), run
+ * without returning to the interpreter. release.py keeps the same body in Python for every other
+ * step and as the fallback; tests/test_release_kernel.py flies releases both ways and asserts
+ * identical histories.
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -88,16 +95,12 @@ floats_of(PyObject *obj, double *out, Py_ssize_t n, const char *what)
     return 0;
 }
 
-static PyObject *
-kernel_relative_state28(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+/* The relative state of x = [aircraft raw state (14), store raw state (14)] into out[23]:
+ * d_a (3), r_rel (3), a_to_s (9), v_rel (3), w_rel (3), |v_rel|, |w_rel| (relative.relative_state). */
+static void
+relative(const double *x, const double *cb, double *out)
 {
-    double x[28], cb[3], a[9], s[9], m[9];
-    if (nargs != 2) {
-        PyErr_SetString(PyExc_TypeError, "relative_state28(x, carriage_b) takes 2 arguments");
-        return NULL;
-    }
-    if (floats_of(args[0], x, 28, "relative_state28: x") < 0 || floats_of(args[1], cb, 3, "relative_state28: carriage_b") < 0)
-        return NULL;
+    double a[9], s[9], m[9];
     const double *xa = x, *xs = x + 14;
     ecef_to_body9(xa[9], xa[10], xa[11], xa[12], xa[13], a);
     ecef_to_body9(xs[9], xs[10], xs[11], xs[12], xs[13], s);
@@ -117,10 +120,27 @@ kernel_relative_state28(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
     double w0 = xs[6] - (m[0] * pa + m[1] * qa + m[2] * ra);
     double w1 = xs[7] - (m[3] * pa + m[4] * qa + m[5] * ra);
     double w2 = xs[8] - (m[6] * pa + m[7] * qa + m[8] * ra);
-    double out[23] = {d0, d1, d2, d0 - cb[0], d1 - cb[1], d2 - cb[2],
-                      m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8],
-                      v0, v1, v2, w0, w1, w2,
-                      sqrt(v0 * v0 + v1 * v1 + v2 * v2), sqrt(w0 * w0 + w1 * w1 + w2 * w2)};
+    out[0] = d0, out[1] = d1, out[2] = d2;
+    out[3] = d0 - cb[0], out[4] = d1 - cb[1], out[5] = d2 - cb[2];
+    for (int i = 0; i < 9; i++)
+        out[6 + i] = m[i];
+    out[15] = v0, out[16] = v1, out[17] = v2;
+    out[18] = w0, out[19] = w1, out[20] = w2;
+    out[21] = sqrt(v0 * v0 + v1 * v1 + v2 * v2);
+    out[22] = sqrt(w0 * w0 + w1 * w1 + w2 * w2);
+}
+
+static PyObject *
+kernel_relative_state28(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    double x[28], cb[3], out[23];
+    if (nargs != 2) {
+        PyErr_SetString(PyExc_TypeError, "relative_state28(x, carriage_b) takes 2 arguments");
+        return NULL;
+    }
+    if (floats_of(args[0], x, 28, "relative_state28: x") < 0 || floats_of(args[1], cb, 3, "relative_state28: carriage_b") < 0)
+        return NULL;
+    relative(x, cb, out);
     /* ((d_a), (r_rel), (a_to_s 9), (v_rel), (w_rel), (|v_rel|, |w_rel|)), built directly:
      * Py_BuildValue parses its format string on every call. */
     static const int sizes[6] = {3, 3, 9, 3, 3, 2};
@@ -147,10 +167,133 @@ kernel_relative_state28(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
     return res;
 }
 
+/* Calls f(value); -1 with an exception on error. */
+static int
+call_with_float(PyObject *f, double value)
+{
+    PyObject *v = PyFloat_FromDouble(value);
+    if (v == NULL)
+        return -1;
+    PyObject *r = PyObject_CallOneArg(f, v);
+    Py_DECREF(v);
+    if (r == NULL)
+        return -1;
+    Py_DECREF(r);
+    return 0;
+}
+
+static int
+call_no_args(PyObject *f)
+{
+    PyObject *r = PyObject_CallNoArgs(f);
+    if (r == NULL)
+        return -1;
+    Py_DECREF(r);
+    return 0;
+}
+
+/* The coupler's free-flight steps (release.py's loop body where no monitor query, ejector or
+ * pylon event is due), from step k while k < n_steps: read, relative state, travel bound,
+ * record, separation, grid inputs, both FDM steps. Stops before the first step whose travel
+ * bound reaches the monitor's slack, or at n_steps; that step is release.py's to fly. */
+static PyObject *
+kernel_free_run(PyObject *self, PyObject *args)
+{
+    Py_ssize_t k, n_steps;
+    double dt, margin, radius, slack, travel_bound, sep2, alpha_prev, cb[3];
+    int separated;
+    PyObject *getters, *setters, *runs, *carriage_b, *record, *phase, *forces, *progress;
+    if (!PyArg_ParseTuple(args, "nndOOOOdddddpdO!OOO:free_run", &k, &n_steps, &dt, &getters, &setters, &runs,
+                          &carriage_b, &margin, &radius, &slack, &travel_bound, &sep2, &separated, &alpha_prev,
+                          &PyList_Type, &record, &phase, &forces, &progress))
+        return NULL;
+    if (floats_of(carriage_b, cb, 3, "free_run: carriage_b") < 0)
+        return NULL;
+    PyObject *gs = PySequence_Fast(getters, "free_run: getters must be a sequence");
+    PyObject *ss = gs ? PySequence_Fast(setters, "free_run: setters must be a sequence") : NULL;
+    PyObject *rs = ss ? PySequence_Fast(runs, "free_run: runs must be a sequence") : NULL;
+    PyObject *result = NULL, *sep_time = Py_None;
+    Py_INCREF(Py_None);
+    if (rs == NULL)
+        goto done;
+    Py_ssize_t ng = PySequence_Fast_GET_SIZE(gs);
+    if (ng != 32 || PySequence_Fast_GET_SIZE(ss) != 5 || PySequence_Fast_GET_SIZE(rs) != 2) {
+        PyErr_SetString(PyExc_ValueError, "free_run: need 32 getters, 5 setters (x, y, z, aoa, mach), 2 runs");
+        goto done;
+    }
+    PyObject **g = PySequence_Fast_ITEMS(gs), **set = PySequence_Fast_ITEMS(ss), **run = PySequence_Fast_ITEMS(rs);
+    double x[32], o[23];
+    for (; k < n_steps; k++) {
+        double t = (double)k * dt;
+        PyObject *xl = PyList_New(ng);
+        if (xl == NULL)
+            goto done;
+        for (Py_ssize_t i = 0; i < ng; i++) {
+            PyObject *v = PyObject_CallNoArgs(g[i]);
+            if (v == NULL) {
+                Py_DECREF(xl);
+                goto done;
+            }
+            PyList_SET_ITEM(xl, i, v);
+            x[i] = PyFloat_AsDouble(v);
+            if (x[i] == -1.0 && PyErr_Occurred()) {
+                Py_DECREF(xl);
+                goto done;
+            }
+        }
+        relative(x, cb, o);
+        double tb = travel_bound + margin * dt * (o[21] + o[22] * radius);
+        if (!(tb < slack)) { /* the monitor must look: release.py flies this step */
+            Py_DECREF(xl);
+            break;
+        }
+        travel_bound = tb;
+        PyObject *tf = PyFloat_FromDouble(t);
+        PyObject *rec = tf ? PyTuple_Pack(4, tf, phase, xl, forces) : NULL;
+        Py_XDECREF(tf);
+        Py_DECREF(xl);
+        if (rec == NULL)
+            goto done;
+        int bad = PyList_Append(record, rec);
+        Py_DECREF(rec);
+        if (bad < 0)
+            goto done;
+        if (!separated && pow(o[3], 2.0) + pow(o[4], 2.0) + pow(o[5], 2.0) >= sep2) {
+            separated = 1;
+            Py_DECREF(sep_time);
+            if ((sep_time = PyFloat_FromDouble(t)) == NULL)
+                goto done;
+        }
+        double alpha = x[28];
+        if (call_with_float(set[0], o[3] + o[15] * dt) < 0 || call_with_float(set[1], o[4] + o[16] * dt) < 0 ||
+            call_with_float(set[2], o[5] + o[17] * dt) < 0 || call_with_float(set[3], 2.0 * alpha - alpha_prev) < 0)
+            goto done;
+        alpha_prev = alpha;
+        if (call_with_float(set[4], x[30]) < 0 || call_no_args(run[0]) < 0 || call_no_args(run[1]) < 0)
+            goto done;
+        if (progress != Py_None) {
+            PyObject *r = PyObject_CallFunction(progress, "nn", k + 1, n_steps);
+            if (r == NULL)
+                goto done;
+            Py_DECREF(r);
+        }
+    }
+    result = Py_BuildValue("(ndOd)", k, travel_bound, sep_time, alpha_prev);
+done:
+    Py_XDECREF(sep_time);
+    Py_XDECREF(gs);
+    Py_XDECREF(ss);
+    Py_XDECREF(rs);
+    return result;
+}
+
 static PyMethodDef kernel_methods[] = {
     {"read", kernel_read, METH_O, "read(getters) -> [g() for g in getters]"},
     {"relative_state28", (PyCFunction)(void (*)(void))kernel_relative_state28, METH_FASTCALL,
      "relative_state28(x, carriage_b): storesep.relative.relative_state28, compiled"},
+    {"free_run", kernel_free_run, METH_VARARGS,
+     "free_run(k, n_steps, dt, getters, setters, runs, carriage_b, margin, radius, slack, travel_bound, sep2, "
+     "separated, alpha_prev, record, phase, forces, progress) -> (k, travel_bound, separation_time, alpha_prev)"},
     {NULL, NULL, 0, NULL},
 };
 

@@ -85,9 +85,10 @@ def read_py(getters):
 relative_state28_py = relative_state28
 
 try:
-    from ._kernel import read, relative_state28  # noqa: F811  (the compiled twins)
+    # The compiled twins, and the coupler's free-flight steps in C (release.py; None without).
+    from ._kernel import free_run, read, relative_state28  # noqa: F811
 
     COMPILED = True
 except ImportError:  # no compiler at install time: the same algebra in Python
-    read = read_py
+    read, free_run = read_py, None
     COMPILED = False

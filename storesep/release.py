@@ -26,6 +26,7 @@ from .clearance_model import load_clearance, pylon_name
 from .errors import InputError
 from .fdm import Props, body_offset_ft, new_fdm
 from .frames import body_ft_to_structural_in, dcm_to_euler321_deg_many, ecef_to_body, ecef_to_body_many
+from . import relative
 from .relative import read as read_all, relative_state28
 from .geometry import load_geometry
 from .paths import AIRCRAFT_DIR
@@ -267,9 +268,10 @@ def run_release(scn: Scenario, history_every_s: float | None = 0.05, progress=No
     set_x, set_y, set_z = (n.set_double_value for n in grid_nodes)
     set_aoa, set_mach = aoa_node.set_double_value, mach_node.set_double_value
     alpha_prev = get_alpha()
+    # One read per step: both raw states (28), then alpha, Nz, Mach (aircraft), grid flag (store).
+    g32 = ac.getters + st.getters + [get_alpha, get_nz, get_mach, get_outside]
     skip_names = {names[i] for i in np.flatnonzero(own_pylon)}
-    radius, margin, travel_bound = monitor.radius_ft, monitor.MARGIN, 0.0
-    g28 = ac.getters + st.getters
+    radius, margin, travel_bound, slack = monitor.radius_ft, monitor.MARGIN, 0.0, monitor.slack_ft
     run_a, run_s = fdm_a.run, fdm_s.run
     record = []
     append = record.append
@@ -277,13 +279,24 @@ def run_release(scn: Scenario, history_every_s: float | None = 0.05, progress=No
     stroke_forces = []  # (t, store external force ECEF, aircraft external y/z force ECEF)
     stroke_steps_recorded = 1
     pylon_pending = False
+    free_run = relative.free_run
+    setters, runs = (set_x, set_y, set_z, set_aoa, set_mach), (run_a, run_s)
     wall0 = time.perf_counter()
     # The loop reads each body's raw state once (14 properties), forms only what this step
     # needs (relative pose and rates for the clearance monitor, the ejectors and the grid
     # inputs) and records the raw values; everything else is derived after the loop.
-    for k in range(n_steps + 1):
+    k = 0
+    while True:
+        if free_run is not None and not ejector_on and not pylon_pending and k >= stroke_steps_recorded:
+            # Free flight with no monitor query due: the same steps as the body below, in C
+            # (storesep/_kernel.c), up to the next step that needs more (or the last one).
+            k, travel_bound, sep_t, alpha_prev = free_run(
+                k, n_steps, dt, g32, setters, runs, carriage_b, margin, radius, slack, travel_bound, sep2,
+                separation_time is not None, alpha_prev, record, free, forces, progress)
+            if separation_time is None:
+                separation_time = sep_t
         t = k * dt
-        x = read_all(g28)
+        x = read_all(g32)
         d_a, r_rel, a_to_s, v_rel, w_rel, (v_mag, w_mag) = relative_state28(x, carriage_b)
 
         # Clearance: the own pylon counts from the end of the stroke on. The monitor's fast path
@@ -301,16 +314,16 @@ def run_release(scn: Scenario, history_every_s: float | None = 0.05, progress=No
             if d_eos is not None and d_eos <= 0.0:
                 first_contact = (ejectors.end_of_stroke_s(), names[hit])
         travel_bound += margin * dt * (v_mag + w_mag * radius)
-        if travel_bound < monitor.slack_ft:
+        if travel_bound < slack:
             contacts, fell = (), False
         else:
             contacts, fell = monitor.step(np.array(d_a), np.array(a_to_s).reshape(3, 3), travel_bound,
                                           own_pylon if ejector_on else None)
-            travel_bound = 0.0
+            travel_bound, slack = 0.0, monitor.slack_ft
         if fell:
             min_time = t
-        alpha = get_alpha()
-        append((t, stroke if ejector_on else free, x, alpha, get_nz(), forces, get_outside()))
+        alpha = x[28]
+        append((t, stroke if ejector_on else free, x, forces))
         if separation_time is None and r_rel[0] ** 2 + r_rel[1] ** 2 + r_rel[2] ** 2 >= sep2:
             separation_time = t
         if contacts or first_contact:
@@ -336,22 +349,22 @@ def run_release(scn: Scenario, history_every_s: float | None = 0.05, progress=No
             ejector_on = not driver.finished
             if not ejector_on and own_pylon.any():
                 monitor.reset_part(int(np.flatnonzero(own_pylon)[0]))
-                pylon_pending = True
+                pylon_pending, slack = True, monitor.slack_ft
         # Grid inputs for the next state: position and aircraft alpha predicted one step ahead.
         set_x(r_rel[0] + v_rel[0] * dt)
         set_y(r_rel[1] + v_rel[1] * dt)
         set_z(r_rel[2] + v_rel[2] * dt)
         set_aoa(2.0 * alpha - alpha_prev)
         alpha_prev = alpha
-        set_mach(get_mach())
+        set_mach(x[30])
         run_a()
         run_s()
         if progress is not None:
             progress(k + 1, n_steps)
+        k += 1
 
     loop_wall_s = time.perf_counter() - wall0
-    raw = _raw_from_record(np.array([(t_, ph, *x_, al, nz, *f_, out) for t_, ph, x_, al, nz, f_, out in record]),
-                           carriage_b)
+    raw = _raw_from_record(np.array([(t_, ph, *x_[:30], *f_, x_[31]) for t_, ph, x_, f_ in record]), carriage_b)
     # Miss distance for the time histories (the verdict's minimum comes from the monitor, exact
     # at every step): every history_every_s, and at the last step, after the loop.
     for k in (sorted(set(range(0, len(raw), hist_every)) | {len(raw) - 1}) if history_every_s else ()):

@@ -1,0 +1,63 @@
+"""The coupler's compiled paths change nothing: a release flown with the free-flight steps in C
+(storesep/_kernel.c free_run), with only the compiled kinematics, and all in Python
+(storesep/relative.py) gives the same history, bit for bit, and the same verdict and metrics."""
+
+import numpy as np
+import pytest
+
+import storesep.release as release
+from storesep import relative
+from storesep.paths import SCRIPTS_DIR
+from storesep.scenario import read_scenario
+
+SEED = SCRIPTS_DIR / "seed"
+
+needs_compiled = pytest.mark.skipif(not relative.COMPILED, reason="storesep._kernel not built")
+
+
+def _fly(monkeypatch, scn, mode):
+    with monkeypatch.context() as m:
+        if mode in ("kinematics", "python"):
+            m.setattr(relative, "free_run", None)
+        if mode == "python":
+            m.setattr(release, "read_all", relative.read_py)
+            m.setattr(release, "relative_state28", relative.relative_state28_py)
+        in_c = [0]
+        if mode == "free_run":
+            compiled = relative.free_run
+
+            def counted(k, *args):
+                out = compiled(k, *args)
+                in_c[0] += out[0] - k
+                return out
+
+            m.setattr(relative, "free_run", counted)
+        steps = []
+        res = release.run_release(scn, progress=lambda k, n: steps.append((k, n)))
+    return res, steps, in_c[0]
+
+
+CASES = {
+    "cruise": read_scenario(SEED / "seed_cruise_m080_h10k.xml"),
+    "turn75": read_scenario(SEED / "seed_turn_m090_h20k_phi75.xml"),
+    "pullup7": read_scenario(SEED / "seed_pullup_m080_h10k_nz7.xml"),
+    "too-short": read_scenario(SEED / "seed_cruise_m080_h10k.xml").with_(run_time_s=0.3),
+    "reversed-ejectors": read_scenario(SEED / "seed_cruise_m080_h10k.xml").with_(
+        ejector_force_lbf={"fwd": -2400.0, "aft": -9600.0}, run_time_s=0.5, coupling="seed"),
+}
+
+
+@needs_compiled
+@pytest.mark.parametrize("name", list(CASES))
+def test_compiled_paths_fly_the_same_release(monkeypatch, name):
+    scn = CASES[name]
+    ref, ref_steps, _ = _fly(monkeypatch, scn, "python")
+    for mode in ("kinematics", "free_run"):
+        res, steps, steps_in_c = _fly(monkeypatch, scn, mode)
+        if mode == "free_run" and name != "reversed-ejectors":  # that one ends in the stroke
+            assert steps_in_c > 0.5 * len(steps), "free_run flew too few steps to be tested"  # measured 64-79 %
+        assert res.verdict == ref.verdict and res.reason == ref.reason, mode
+        assert res.metrics == ref.metrics, mode
+        assert res.history.shape == ref.history.shape, mode
+        assert np.array_equal(res.history, ref.history, equal_nan=True), mode
+        assert steps == ref_steps, mode  # progress called once per step, in order
