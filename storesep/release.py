@@ -9,6 +9,10 @@ the grid inputs are written, the ejectors are driven, clearance is checked, both
 
 Inputs a step writes act on the next step's state (JSBSim evaluates forces after it integrates,
 docs/DESIGN.md), so the grid position is written for t + dt, predicted from the relative velocity.
+
+Free-flight steps with no clearance query due are flown by ``storesep._kernel.free_run`` (the same
+loop body in C, when the extension is built); the Python body below flies every other step, and
+all of them without the extension. Both give bit-identical histories (tests/test_release_kernel.py).
 """
 
 from __future__ import annotations
