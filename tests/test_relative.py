@@ -78,3 +78,28 @@ def test_compiled_kernel_rejects_bad_input_like_python():
         relative.relative_state28(x[:27] + ["a"], (0.0, 0.0, 0.0))
     with pytest.raises(ZeroDivisionError):
         relative.read([lambda: 1 / 0])
+
+
+@needs_compiled
+def test_free_run_checks_its_arguments_and_passes_errors_on():
+    ok = dict(getters=[lambda: 0.5] * 32, setters=[lambda v: None] * 5, runs=[lambda: None] * 2)
+
+    def call(getters, setters, runs, record):
+        return relative.free_run(0, 10, 0.01, getters, setters, runs, (0.0, 0.0, 0.0), 1.25, 5.0, 1e9, 0.0,
+                                 1e6, False, 0.0, record, 2, (0.0, 0.0), None)
+
+    record = []
+    k, travel, sep_t, alpha_prev = call(ok["getters"], ok["setters"], ok["runs"], record)
+    assert (k, sep_t, alpha_prev, len(record)) == (10, None, 0.5, 10)
+    with pytest.raises(ValueError, match="32 getters"):
+        call(ok["getters"][:31], ok["setters"], ok["runs"], [])
+    with pytest.raises(ValueError, match="5 setters"):
+        call(ok["getters"], ok["setters"][:4], ok["runs"], [])
+
+    def failing_run():
+        raise RuntimeError("JSBSim step failed")
+
+    record = []
+    with pytest.raises(RuntimeError, match="JSBSim step failed"):
+        call(ok["getters"], ok["setters"], [lambda: None, failing_run], record)
+    assert len(record) == 1  # the step was recorded before its FDM steps
