@@ -224,6 +224,9 @@ kernel_free_run(PyObject *self, PyObject *args)
     PyObject **g = PySequence_Fast_ITEMS(gs), **set = PySequence_Fast_ITEMS(ss), **run = PySequence_Fast_ITEMS(rs);
     double x[32], o[23];
     for (; k < n_steps; k++) {
+        /* Ctrl-C reaches the interpreter between Python steps; here, every 256 steps. */
+        if ((k & 255) == 0 && PyErr_CheckSignals() < 0)
+            goto done;
         double t = (double)k * dt;
         PyObject *xl = PyList_New(ng);
         if (xl == NULL)
