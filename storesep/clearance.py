@@ -227,15 +227,18 @@ class ClearanceMonitor:
         expiry = self._expiry
         threshold = max(self.min_distance_ft, 0.0)
         limit = travel + threshold
+        # Parts that would run out within as much travel again are refreshed now by the sphere
+        # bound where it is better: their next refresh then falls in the same call as others'.
+        ahead = limit + travel_ft
         exact = []
         for i, e in enumerate(expiry):
-            if e <= limit and not skipped[i]:
+            if e <= ahead and not skipped[i]:
                 # A part far from the store's CG is settled by the cheap sphere bound; only the
-                # others go to FCL.
+                # others go to FCL, and only those whose bound has run out.
                 b = self.c.sphere_bound(i, r_cg_a_ft)
                 if b > threshold:
-                    expiry[i] = b + travel
-                else:
+                    expiry[i] = max(e, b + travel)
+                elif e <= limit:
                     exact.append(i)
         contacts, fell = [], False
         if exact:

@@ -55,7 +55,7 @@ def test_compiled_paths_fly_the_same_release(monkeypatch, name):
     for mode in ("kinematics", "free_run"):
         res, steps, steps_in_c = _fly(monkeypatch, scn, mode)
         if mode == "free_run" and name != "reversed-ejectors":  # that one ends in the stroke
-            assert steps_in_c > 0.5 * len(steps), "free_run flew too few steps to be tested"  # measured 64-79 %
+            assert steps_in_c > 0.5 * len(steps), "free_run flew too few steps to be tested"  # measured 68-95 %
         assert res.verdict == ref.verdict and res.reason == ref.reason, mode
         assert res.metrics == ref.metrics, mode
         assert res.history.shape == ref.history.shape, mode
