@@ -147,3 +147,26 @@ def eglin_trajectory_figure(trajs: dict, cfd: dict, path=None):
     if path is not None:
         fig.savefig(path, dpi=100)
     return fig
+
+
+def isolated_store_figure(res: dict, path=None):
+    """CN and CLM over alpha, flow-field model (lines) against the isolated-store table (points),
+    one colour per Mach; the legend carries the +-5 deg secant slopes (``grid.isolated_compare``)."""
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for (m, r), colour in zip(res.items(), ("tab:blue", "tab:red")):
+        for ax, c in zip(axes, ("CN", "CLM")):
+            mo, da = r["slopes"][c]
+            ax.plot(r["alpha_deg"], r["model"][c], color=colour, label=f"model M {m} (slope {mo:.2f}/rad)")
+            ax.plot(r["data_alpha_deg"], r["data"][c], "o", color=colour, mfc="none",
+                    label=f"table M {m} (slope {da:.2f}/rad)")
+    for ax, c in zip(axes, ("CN", "CLM")):
+        ax.set_xlabel("store alpha, deg")
+        ax.set_ylabel(LABELS[c] + (" about the CG" if c == "CLM" else ""))
+        ax.grid(alpha=0.3)
+        ax.axhline(0, color="k", lw=0.5)
+        ax.legend(fontsize=8)
+    fig.suptitle("Isolated Eglin store, beta 0: flow-field method vs the third-party isolated-store table")
+    fig.tight_layout()
+    if path is not None:
+        fig.savefig(path, dpi=110)
+    return fig

@@ -1,0 +1,57 @@
+"""The flow-field method's isolated store against the third-party isolated-store table, as a figure:
+CN and CLM over alpha at M 0.85 and 0.95 (model curves, data points), with the +-5 deg secant
+slopes the grid issue's check compares (CN_alpha within 20 %: met; CLM_alpha: not met, see
+docs/grid_database.md, "Corrections examined").
+
+    python -m storesep.grid.isolated_compare [FIGURE.png]
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+
+import numpy as np
+
+from . import isolated
+from .storeloads import StoreLoads
+
+MACHS = (0.85, 0.95)
+COEFS = ("CN", "CLM")
+
+
+def compare(alpha_deg=np.arange(-20.0, 20.5, 1.0)) -> dict:
+    """{mach: {"alpha_deg", "model": {coef: values}, "data_alpha_deg", "data": {coef: values},
+    "slopes": {coef: (model, data) per rad}}} at beta 0."""
+    loads = StoreLoads()
+    out = {}
+    for m in MACHS:
+        model = {c: np.array([float(loads.uniform(a, 0.0, m)[c]) for a in alpha_deg]) for c in COEFS}
+        al = isolated.alpha_breakpoints(m)
+        al = al[(al >= alpha_deg[0]) & (al <= alpha_deg[-1])]
+        data = {c: np.array([isolated.coefficients(m, float(a), 0.0)[c] for a in al]) for c in COEFS}
+        r = math.radians(10.0)
+        slopes = {c: ((float(loads.uniform(5.0, 0.0, m)[c]) - float(loads.uniform(-5.0, 0.0, m)[c])) / r,
+                      isolated.slope_per_rad(c, m)) for c in COEFS}
+        out[m] = {"alpha_deg": np.asarray(alpha_deg), "model": model, "data_alpha_deg": al, "data": data,
+                  "slopes": slopes}
+    return out
+
+
+def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    res = compare()
+    print("isolated Eglin store, beta 0, +-5 deg secant slopes per rad: model / data (ratio)")
+    for m, r in res.items():
+        print(f"  M {m}: " + "; ".join(f"{c}_alpha {mo:.2f} / {da:.2f} ({mo / da:.2f})"
+                                       for c, (mo, da) in r["slopes"].items()))
+    if argv:
+        from ..plots.grid import isolated_store_figure
+
+        isolated_store_figure(res, argv[0])
+        print(f"wrote {argv[0]}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
