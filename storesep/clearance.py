@@ -102,29 +102,17 @@ class Clearance:
         # coupler's loop: per-box numpy calls cost more than the FCL queries they serve).
         self._box_to_s = np.array([b.parent_to_box.T for b in self.store_boxes])
         self._box_c = np.array([b.center_ft for b in self.store_boxes])
-        # The same parts as floats, for one part's sphere bound without numpy's per-call cost.
-        self._part_f = [(tuple(p.center_ft.tolist()), tuple(p.parent_to_box.ravel().tolist()),
-                         tuple(p.half_extent_ft.tolist())) for p in parts]
 
     @property
     def store_radius_ft(self) -> float:
         """Radius of the sphere about the store CG that holds all the store's boxes."""
         return self._store_r
 
-    def sphere_bound(self, i: int, r_cg_a_ft) -> float:
-        """A lower bound on the store's distance to part i: the store CG's distance to the part
-        box less the store's radius (negative when the CG is that close). Pose-independent."""
-        (cx, cy, cz), m, (hx, hy, hz) = self._part_f[i]
-        dx, dy, dz = r_cg_a_ft[0] - cx, r_cg_a_ft[1] - cy, r_cg_a_ft[2] - cz
-        ox = abs(m[0] * dx + m[1] * dy + m[2] * dz) - hx
-        oy = abs(m[3] * dx + m[4] * dy + m[5] * dz) - hy
-        oz = abs(m[6] * dx + m[7] * dy + m[8] * dz) - hz
-        ox, oy, oz = max(ox, 0.0), max(oy, 0.0), max(oz, 0.0)
-        return (ox * ox + oy * oy + oz * oz) ** 0.5 - self._store_r
-
-    @property
-    def store_box(self) -> Box:
-        return self.store_boxes[0]
+    def sphere_bounds(self, r_cg_a_ft) -> np.ndarray:
+        """A lower bound on the store's distance to every part: the store CG's distance to the
+        part box less the store's radius (negative when the CG is that close). Pose-independent."""
+        local = np.abs(np.einsum("nij,nj->ni", self._part_rot, np.asarray(r_cg_a_ft, float) - self._part_c))
+        return np.linalg.norm(np.maximum(local - self._part_h, 0.0), axis=1) - self._store_r
 
     def place_store(self, r_cg_a_ft: np.ndarray, a_to_s: np.ndarray) -> None:
         """Store CG position in aircraft body axes and the aircraft-to-store rotation."""
@@ -149,9 +137,7 @@ class Clearance:
     def nearest(self, skip=()) -> PartDistance:
         """The nearest part: exact distances, queried in the order of cheap lower bounds (CG to
         part box, less the store's radius) and stopped once no unqueried part can be nearer."""
-        # Distance from the store CG to each part box, less the store's radius: a lower bound.
-        local = np.abs(np.einsum("nij,nj->ni", self._part_rot, self._cg - self._part_c)) - self._part_h
-        lower = np.linalg.norm(np.maximum(local, 0.0), axis=1) - self._store_r
+        lower = self.sphere_bounds(self._cg)
         best = PartDistance("", np.inf)
         for i in np.argsort(lower):
             if lower[i] >= best.distance_ft:
@@ -182,7 +168,7 @@ class ClearanceMonitor:
     R the largest radius of the store's boxes from its CG (the caller accumulates it). A part is
     queried only when that lower bound could make it a new minimum (or a contact); every query
     is an exact FCL distance, or, for a part far from the store's CG, the cheap bound of
-    ``Clearance.sphere_bound``, which can only settle that the part is not near. The result
+    ``Clearance.sphere_bounds``, which can only settle that the part is not near. The result
     equals querying every part every step (tests/test_clearance_monitor.py), at a fraction of
     the cost once the store is clear.
 
@@ -212,11 +198,6 @@ class ClearanceMonitor:
         """How far the store's points may move before any part could need a query."""
         return self._slack
 
-    @property
-    def lower_bound(self) -> list[float]:
-        """Each part's current lower bound on its distance (ft)."""
-        return [e - self._travel_ft for e in self._expiry]
-
     def step(self, r_cg_a_ft, a_to_s, travel_ft, skip_mask=None):
         """The store has moved at most ``travel_ft`` (relative to the aircraft) since the last
         call: query what must be queried at this pose. Returns (contact part indices, whether
@@ -230,12 +211,14 @@ class ClearanceMonitor:
         # Parts that would run out within as much travel again are refreshed now by the sphere
         # bound where it is better: their next refresh then falls in the same call as others'.
         ahead = limit + travel_ft
-        exact = []
+        exact, bounds = [], None
         for i, e in enumerate(expiry):
             if e <= ahead and not skipped[i]:
                 # A part far from the store's CG is settled by the cheap sphere bound; only the
                 # others go to FCL, and only those whose bound has run out.
-                b = self.c.sphere_bound(i, r_cg_a_ft)
+                if bounds is None:
+                    bounds = self.c.sphere_bounds(r_cg_a_ft).tolist()
+                b = bounds[i]
                 if b > threshold:
                     expiry[i] = max(e, b + travel)
                 elif e <= limit:

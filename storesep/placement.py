@@ -27,7 +27,6 @@ def place(fdm, props, r_ec_ft, ec_to_b, v_ec_fps, w_b_rad_s, iterations=6, tol_f
     r_ec_ft = np.asarray(r_ec_ft, float)
     lon = math.atan2(r_ec_ft[1], r_ec_ft[0])
     lat = math.atan2(r_ec_ft[2], math.hypot(r_ec_ft[0], r_ec_ft[1]))
-    radius = float(np.linalg.norm(r_ec_ft))
     props["ic/long-gc-deg"] = lon * DEG_PER_RAD
     props["ic/lat-gc-deg"] = lat * DEG_PER_RAD
     h = props["ic/h-sl-ft"]

@@ -17,7 +17,6 @@ all of them without the extension. Both give bit-identical histories (tests/test
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass, field
 
@@ -34,7 +33,7 @@ from . import relative
 from .relative import read as read_all, relative_state28
 from .geometry import load_geometry
 from .paths import AIRCRAFT_DIR
-from .placement import ecef_position, place
+from .placement import place
 from .scenario import Scenario
 from .store import ejector_feet, load_store, mass_properties
 from .trim import TrimResult, trim_aircraft
@@ -79,7 +78,6 @@ class ReleaseResult:
 class _Body:
     """Reads one FDM's state each step (cached property nodes, ECEF frame)."""
 
-    fdm: object
     props: Props
 
     def __post_init__(self):
@@ -145,7 +143,6 @@ class _Reaction:
         self.p["external_reactions/store_ejector_reaction/x"] = direction_a[0]
         self.p["external_reactions/store_ejector_reaction/y"] = direction_a[1]
         self.p["external_reactions/store_ejector_reaction/z"] = direction_a[2]
-        self.history = []
 
     def write(self, interval_avg, last):
         f = self.sampler.samples(interval_avg, last)
@@ -154,7 +151,6 @@ class _Reaction:
         self.p["external_reactions/store_ejector_reaction/magnitude"] = total
         for axis, v in zip("xyz", where):
             self.p[f"external_reactions/store_ejector_reaction/location-{axis}-in"] = v
-        self.history.append(total)
 
 
 def _set_carried_store(props, weight_lbf, location_in) -> None:
@@ -201,7 +197,7 @@ def run_release(scn: Scenario, history_every_s: float | None = 0.05, progress=No
     for _ in range(int(round(scn.release_time_s / dt))):
         fdm_a.run()
 
-    ac = _Body(fdm_a, pa)
+    ac = _Body(pa)
     r_a, c_a, v_a, w_a = ac.read()
     carriage_b = body_offset_ft(pa, carriage_in)
     r_s0, v_s0, w_s0 = carriage_state(r_a, c_a, v_a, w_a, carriage_b, scn.store_rates)
@@ -214,9 +210,8 @@ def run_release(scn: Scenario, history_every_s: float | None = 0.05, progress=No
         fdm_a.run_ic()
         shift_b = cg_old_b - body_offset_ft(pa, np.zeros(3))  # old CG -> new CG, body axes
         carriage_b = carriage_b - shift_b
-        r_new = r_a + c_a.T @ shift_b
+        r_a = r_a + c_a.T @ shift_b  # placed below, once the first interval's ejector reaction is set
         v_new = v_a + c_a.T @ np.cross(w_a, shift_b)
-        r_a = r_new  # placed below, once the first interval's ejector reaction is set
     ref_to_cg = body_offset_ft(pa, ref_in)
 
     cfg = load_clearance(scn.aircraft, scn.store_model, mp.cg_x_in, geom)
@@ -240,7 +235,7 @@ def run_release(scn: Scenario, history_every_s: float | None = 0.05, progress=No
     driver = ej.EjectorDriver(ps, ejectors, sum(ejectors.rated_force_lbf(f) for f in feet) / mp.mass_slug, dt)
     f0, last0 = driver.first
     place(fdm_s, ps, r_s0, c_a, v_s0, w_s0)
-    st = _Body(fdm_s, ps)
+    st = _Body(ps)
     reaction = None
     if scn.coupling == "two-way":
         # The ejectors push the aircraft back at the rack, through the same interval forces.

@@ -4,8 +4,6 @@ The relative pose must come back within 1e-6 ft and 1e-6 deg for a rolled, pitch
 aircraft (issue 5); the carriage-point velocity is checked against v + w x r computed by hand.
 """
 
-import math
-
 import numpy as np
 import pytest
 
@@ -39,14 +37,14 @@ def aircraft():
 ])
 def test_placed_store_reads_back(aircraft, offset_ft, rel_deg):
     fdm_a, pa = aircraft
-    r_a, c_a, v_a, w_a = _Body(fdm_a, pa).read()
+    r_a, c_a, v_a, w_a = _Body(pa).read()
     a_to_s = euler321_to_dcm(*np.radians(rel_deg))
     r_s = r_a + c_a.T @ (CARRIAGE_B + np.array(offset_ft))
     fdm_s, ps = load_store()
     ps["ic/h-sl-ft"] = pa["position/h-sl-ft"]
     place(fdm_s, ps, r_s, a_to_s @ c_a, v_a, w_a)
-    x_a = [g() for g in _Body(fdm_a, pa).getters]
-    x_s = [g() for g in _Body(fdm_s, ps).getters]
+    x_a = [g() for g in _Body(pa).getters]
+    x_s = [g() for g in _Body(ps).getters]
     _, r_rel, a_to_s_read, _, _, _ = relative_state(x_a, x_s, CARRIAGE_B)
     r_rel, a_to_s_read = np.array(r_rel), np.array(a_to_s_read).reshape(3, 3)
     assert np.max(np.abs(r_rel - np.array(offset_ft))) < 1e-6
@@ -57,7 +55,7 @@ def test_read_matches_jsbsim_tec2b(aircraft):
     # storesep computes the ECEF-to-body matrix from latitude, longitude and Euler angles
     # (cheaper than the binding's get_Tec2b): it must be JSBSim's own.
     fdm_a, pa = aircraft
-    _, c_a, _, _ = _Body(fdm_a, pa).read()
+    _, c_a, _, _ = _Body(pa).read()
     assert np.max(np.abs(c_a - np.array(fdm_a.get_propagate().get_Tec2b()))) < 1e-9
 
 
