@@ -1,8 +1,8 @@
 """Sweeps, Monte Carlo runs and envelope searches on a dask.distributed cluster.
 
 ``dask_executor(address)`` connects a ``distributed.Client`` (address ``tcp://host:port``, or a
-cluster object such as a ``LocalCluster``) and returns ``executor(jobs, func=None)``: it maps
-``func`` (default: the sweep's case runner) over the jobs on the cluster and yields the results
+cluster object such as a ``LocalCluster``) and returns ``executor(jobs, func)``: it maps
+``func`` over the jobs on the cluster and yields the results
 as they complete. Dask does the scheduling; storesep only adds what makes results bit-identical
 to a local run: each Dask worker process loads the models once (storesep/pristine.py) and runs
 every task in a child forked from itself, so every release starts from untouched models, as a
@@ -23,10 +23,9 @@ def _ensure_preloaded() -> None:
     run (nothing to import after the fork)."""
     global _PRELOADED
     if not _PRELOADED:
-        from . import montecarlo, pristine, runner  # noqa: F401
+        from . import montecarlo, runner  # noqa: F401
 
-        runner.warm_up()
-        pristine.preload(aircraft={"f16"}, stores={"eglin_store"})
+        runner.prepare_fork()
         _PRELOADED = True
 
 
@@ -42,11 +41,9 @@ class DaskExecutor:
     def __init__(self, client):
         self.client = client
 
-    def __call__(self, jobs, func=None):
+    def __call__(self, jobs, func):
         from distributed import as_completed
 
-        if func is None:
-            from .sweep import _run_star as func
         futures = self.client.map(run_forked, [func] * len(jobs), list(jobs), pure=False)
         try:
             for fut in as_completed(futures):

@@ -21,6 +21,12 @@ def warm_up() -> None:
         importlib.import_module(name)
 
 
+def prepare_fork() -> None:
+    """Make this process the parent of forked releases: imports done, pristine models loaded."""
+    warm_up()
+    pristine.preload(aircraft={"f16"}, stores={"eglin_store"})
+
+
 @contextmanager
 def stream(func, jobs, workers: int = 1, executor=None):
     """Yields an iterator of ``func(job)`` over ``jobs``, in completion order (results that must
@@ -31,8 +37,7 @@ def stream(func, jobs, workers: int = 1, executor=None):
         if executor is not None:
             yield executor(jobs, func)  # completion order: callers key their results
         elif pristine.fork_available():
-            warm_up()
-            pristine.preload(aircraft={"f16"}, stores={"eglin_store"})
+            prepare_fork()
             gen = forking.stream(func, jobs, workers)
             try:
                 yield gen

@@ -14,15 +14,15 @@ import csv
 import io
 import json
 import math
-import multiprocessing as mp
 import os
 import sys
 import traceback
 from pathlib import Path
 
-from . import __version__, pristine
+from . import __version__
 from .cases import INPUT_COLUMNS, scenario_from_case
 from .errors import InputError
+from .runner import stream
 from .trajectory_io import write_csv_atomic
 
 RESULT_COLUMNS = INPUT_COLUMNS + (
@@ -108,8 +108,9 @@ class _Appender:
         self.fh.flush()
         os.fsync(self.fh.fileno())
 
-    def add(self, row: dict):
-        self.w.writerow([_fmt(row.get(c)) for c in RESULT_COLUMNS])
+    def add(self, text: dict):
+        """One row, already formatted (``_fmt``)."""
+        self.w.writerow([text[c] for c in RESULT_COLUMNS])
         self._sync()
 
     def close(self):
@@ -133,40 +134,22 @@ def run_sweep(cases: list[dict], out_dir, workers: int = 1, figures: bool = True
 
         bar = tqdm(total=len(cases), initial=len(cases) - len(pending), unit="case", file=sys.stderr,
                    desc="sweep", dynamic_ncols=True)
-    stream = None
+    jobs = [(c, str(out), figures) for c in pending]
     try:
-        jobs = [(c, str(out), figures) for c in pending]
-        if executor is not None:
-            stream = executor(jobs)
-        elif pristine.fork_available():
-            # Every case in a fresh child of this process, which holds untouched models
-            # (forked directly: a Pool with maxtasksperchild=1 idles ~0.1 s per case).
-            from . import forking
-            from .runner import warm_up
-
-            warm_up()
-            pristine.preload(aircraft={"f16"}, stores={"eglin_store"})
-            stream = forking.stream(_run_star, jobs, max(1, workers))
-        elif workers <= 1:
-            stream = map(_run_star, jobs)
-        else:
-            pool = mp.get_context("spawn").Pool(workers)
-            stream = pool.imap_unordered(_run_star, jobs)
-        for row in stream:
-            appender.add(row)
-            done[row["name"]] = {c: _fmt(row.get(c)) for c in RESULT_COLUMNS}
-            if bar is not None:
-                bar.update(1)
-                bar.set_postfix_str(f"{row['name']}: {row['verdict']}", refresh=False)
+        # Every case in a fresh child of this process, which holds untouched models (forked
+        # directly: a Pool with maxtasksperchild=1 idles ~0.1 s per case); see runner.stream.
+        with stream(_run_star, jobs, workers, executor) as rows:
+            for row in rows:
+                text = {c: _fmt(row.get(c)) for c in RESULT_COLUMNS}
+                appender.add(text)
+                done[row["name"]] = text
+                if bar is not None:
+                    bar.update(1)
+                    bar.set_postfix_str(f"{row['name']}: {row['verdict']}", refresh=False)
     finally:
         appender.close()
         if bar is not None:
             bar.close()
-        if hasattr(stream, "close"):
-            stream.close()  # a forking stream ends its children if the sweep stops early
-        if "pool" in locals():
-            pool.terminate()
-            pool.join()
     ordered = [done[c["name"]] for c in cases if c["name"] in done]
     write_csv_atomic(results, RESULT_COLUMNS, [[r[c] for c in RESULT_COLUMNS] for r in ordered])
     (out / "sweep.json").write_text(json.dumps({
