@@ -17,7 +17,9 @@ import numpy as np
 from . import ejector as ej
 from .frames import dcm_to_euler321, rot_z
 from .loads import LoadHistory, to_coefficients
-from .store import COEFFS, ejector_feet, load_store, mass_properties, reference_area_ft2, reference_length_ft
+from .coefficients import COEFFICIENTS, MOMENTS
+from .placement import ecef_position
+from .store import ejector_feet, load_store, mass_properties, reference_area_ft2, reference_length_ft
 from .units import DEG_PER_RAD
 
 TRAJECTORY_COLUMNS = ("t_s", "x_ft", "y_ft", "z_ft", "psi_deg", "theta_deg", "phi_deg",
@@ -57,10 +59,6 @@ class CtsResult:
         return self.trajectory[:, TRAJECTORY_COLUMNS.index(name)]
 
 
-def _vec(props, stem, names=("x", "y", "z"), unit=""):
-    return np.array([props[f"{stem}-{n}{unit}"] for n in names])
-
-
 class _Inertial:
     """Store state in ECI from JSBSim, with the body attitude relative to ECI."""
 
@@ -72,7 +70,7 @@ class _Inertial:
         p = self.props
         r_i = np.array([p["position/eci-x-ft"], p["position/eci-y-ft"], p["position/eci-z-ft"]])
         v_i = np.array([p["velocities/eci-x-fps"], p["velocities/eci-y-fps"], p["velocities/eci-z-fps"]])
-        r_ec = np.array([p["position/ecef-x-ft"], p["position/ecef-y-ft"], p["position/ecef-z-ft"]])
+        r_ec = ecef_position(p)
         earth_angle = np.arctan2(r_ec[1], r_ec[0]) - np.arctan2(r_i[1], r_i[0])
         # r_ec = rot_z(theta) r_i with theta the angle ECEF has turned through relative to ECI.
         i_to_b = np.asarray(self._tec2b()) @ rot_z(-earth_angle)
@@ -117,8 +115,8 @@ def run_cts(loads: LoadHistory | None, t_end_s: float, condition: CtsCondition =
         c = to_coefficients(loads.at(t_s), loads.kind, qbar, sref, lref)
         if loads.kind == "coefficients":
             # to_coefficients keeps the caller's S, d; the XML multiplies by its own.
-            c = {k: v * (sref / s_xml) * ((lref / l_xml) if k in ("CLM", "CLN", "CLL") else 1.0) for k, v in c.items()}
-        for k in COEFFS:
+            c = {k: v * (sref / s_xml) * ((lref / l_xml) if k in MOMENTS else 1.0) for k, v in c.items()}
+        for k in COEFFICIENTS:
             props[f"storesep/aero/{k}-input"] = c[k]
 
     # The rack axis is the carrier's z (down) axis: the store hangs below it.

@@ -20,20 +20,20 @@ from pathlib import Path
 
 import numpy as np
 
+from .coefficients import COEFFICIENTS, MOMENTS
 from .errors import InputError
 from .units import FTLBF_PER_NM, LBF_PER_N
 
-COEFF_COLUMNS = ("CN", "CLM", "CY", "CLN", "CLL", "CAT")
 FORCE_STEMS = ("Fx_body_fwd", "Fy_body_right", "Fz_body_down")
 MOMENT_STEMS = ("Mx_body_roll", "My_body_pitch", "Mz_body_yaw")
 FORCE_UNITS = {"N": LBF_PER_N, "lbf": 1.0}
 MOMENT_UNITS = {"Nm": FTLBF_PER_NM, "ftlbf": 1.0}
-OPTIONAL_COEFF_COLUMNS = ("qbar_psf", "sref_ft2", "lref_ft")
+OPTIONAL_REFERENCE_COLUMNS = ("qbar_psf", "sref_ft2", "lref_ft")
 
 
 @dataclass(frozen=True)
 class LoadHistory:
-    """Either coefficients (``kind == "coefficients"``, columns of COEFF_COLUMNS) or loads in
+    """Either coefficients (``kind == "coefficients"``, columns of COEFFICIENTS) or loads in
     lbf and ft lbf (``kind == "loads"``, columns fx, fy, fz, mx, my, mz in body axes)."""
 
     source: str
@@ -103,11 +103,11 @@ def read_load_history(path) -> LoadHistory:
     header, rows = _read_rows(path)
     if "t_s" not in header:
         raise InputError(path, "missing column 't_s' (time, s)")
-    is_coeff = any(c in header for c in COEFF_COLUMNS)
+    is_coeff = any(c in header for c in COEFFICIENTS)
     is_loads = any(h.startswith(s + "_") for h in header for s in FORCE_STEMS + MOMENT_STEMS)
     if not is_coeff and not is_loads:
         raise InputError(path, "no load columns: expected the coefficients "
-                               f"{','.join(COEFF_COLUMNS)} or body loads {FORCE_STEMS[0]}_N ...")
+                               f"{','.join(COEFFICIENTS)} or body loads {FORCE_STEMS[0]}_N ...")
     t = _column(path, header, rows, "t_s")
     bad = np.nonzero(np.diff(t) <= 0)[0]
     if bad.size:
@@ -121,11 +121,11 @@ def read_load_history(path) -> LoadHistory:
             col, scale = _unit_column(path, header, stem, FORCE_UNITS if stem in FORCE_STEMS else MOMENT_UNITS)
             values[key] = _column(path, header, rows, col) * scale
         return LoadHistory(str(path), "loads", t, values)
-    for c in COEFF_COLUMNS:
+    for c in COEFFICIENTS:
         if c not in header:
-            raise InputError(path, f"missing column '{c}' (coefficients need all of {','.join(COEFF_COLUMNS)})")
+            raise InputError(path, f"missing column '{c}' (coefficients need all of {','.join(COEFFICIENTS)})")
         values[c] = _column(path, header, rows, c)
-    for c in OPTIONAL_COEFF_COLUMNS:
+    for c in OPTIONAL_REFERENCE_COLUMNS:
         if c in header:
             values[c] = _column(path, header, rows, c)
             if np.any(values[c] <= 0):
@@ -142,7 +142,7 @@ def to_coefficients(sample: dict[str, float], kind: str, qbar_psf: float, sref_f
         # The XML multiplies by its own S and d: rescale so a row's own reference quantities hold.
         f_scale = (q * s) / (qbar_psf * sref_ft2)
         m_scale = (q * s * ll) / (qbar_psf * sref_ft2 * lref_ft)
-        return {c: sample[c] * (m_scale if c in ("CLM", "CLN", "CLL") else f_scale) for c in COEFF_COLUMNS}
+        return {c: sample[c] * (m_scale if c in MOMENTS else f_scale) for c in COEFFICIENTS}
     qs, qsl = qbar_psf * sref_ft2, qbar_psf * sref_ft2 * lref_ft
     return {
         "CAT": -sample["fx"] / qs,

@@ -43,7 +43,7 @@ import numpy as np
 from .cases import CASE_KEYS, DEFAULTS
 from .errors import InputError
 from .tomlio import read_toml
-from .store import COEFFS
+from .coefficients import COEFFICIENTS
 
 DEFAULT_DT_S = 1.0 / 300.0
 
@@ -57,8 +57,8 @@ INPUTS = {
     "store_ixx_slugft2": "store Ixx, slug ft^2",
     "store_iyy_slugft2": "store Iyy, slug ft^2",
     "store_izz_slugft2": "store Izz, slug ft^2",
-    **{f"grid_{c}_bias": f"grid {c} bias (added to the coefficient)" for c in COEFFS},
-    **{f"grid_{c}_scale": f"grid {c} scale factor (nominal 1)" for c in COEFFS},
+    **{f"grid_{c}_bias": f"grid {c} bias (added to the coefficient)" for c in COEFFICIENTS},
+    **{f"grid_{c}_scale": f"grid {c} scale factor (nominal 1)" for c in COEFFICIENTS},
     "mach": "release Mach",
     "altitude_ft": "release altitude, ft",
     "nz": "load factor (pull-up base case), g",

@@ -34,7 +34,7 @@ from . import __version__
 from .errors import InputError
 from .massdisp import MASS_INPUTS, NominalMass, solve_weights_lbf, weight_properties
 from .mc_config import INPUTS, MonteCarloConfig
-from .store import COEFFS
+from .coefficients import COEFFICIENTS
 from .trajectory_io import write_csv_atomic
 
 OUTPUT_COLUMNS = (
@@ -61,7 +61,7 @@ class Nominal:
 
         fdm, ps = load_store(store_model)
         fdm.run_ic()
-        grid = {f"storesep/aero/{c}-grid-{k}": ps[f"storesep/aero/{c}-grid-{k}"] for c in COEFFS
+        grid = {f"storesep/aero/{c}-grid-{k}": ps[f"storesep/aero/{c}-grid-{k}"] for c in COEFFICIENTS
                 for k in ("bias", "scale")}
         return cls({f: ps[f"ejector/{f}/rated-force-lbf"] for f in ("fwd", "aft")}, ps["ejector/stroke-ft"],
                    grid, NominalMass.read(ps))
@@ -103,7 +103,7 @@ def apply_changes(base, nominal: Nominal, changes: dict, src="dispersions"):
     m = nominal.mass
     for k, v in zip(MASS_INPUTS, (m.weight_lbf, m.cg_in[0], *m.inertia_slugft2)):
         flown[k] = float(v) + dm[k]
-    for c in COEFFS:
+    for c in COEFFICIENTS:
         for kind in ("bias", "scale"):
             prop = f"storesep/aero/{c}-grid-{kind}"
             d = changes.get(f"grid_{c}_{kind}", 0.0)

@@ -10,7 +10,6 @@ import numpy as np
 from .fdm import Props, body_offset_ft, new_fdm
 
 STORE_MODEL = "eglin_store"
-COEFFS = ("CN", "CLM", "CY", "CLN", "CLL", "CAT")
 EJECTOR_FEET = ("fwd", "aft")
 
 _INTEGRATORS = {

@@ -29,6 +29,7 @@ from xml.sax.saxutils import escape
 import numpy as np
 
 from .. import __version__
+from ..coefficients import MOMENTS
 from ..paths import AIRCRAFT_DIR
 from .format import COEFFICIENTS, DIMENSIONS, GridDatabase
 
@@ -161,7 +162,6 @@ def _indent(lines: list[str], n: int) -> list[str]:
     return [pad + s for s in lines]
 
 
-MOMENTS = ("CLM", "CLN", "CLL")
 
 
 def reference_scale(db: GridDatabase, store_xml: Path | None) -> dict[str, float]:

@@ -21,6 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..coefficients import COEFFICIENTS
 from ..errors import InputError
 
 CSV_NAME = "grid.csv"
@@ -32,7 +33,6 @@ DIMENSIONS = ("mach", "x_ft", "y_ft", "z_ft", "theta_deg", "aoa_deg")
 DIMENSION_UNITS = {"mach": "1", "x_ft": "ft", "y_ft": "ft", "z_ft": "ft",
                    "theta_deg": "deg", "aoa_deg": "deg"}
 # Seed names: body axes of the store, about its CG (signs in docs/grid_database.md).
-COEFFICIENTS = ("CN", "CLM", "CY", "CLN", "CLL", "CAT")
 COLUMNS = DIMENSIONS + COEFFICIENTS
 UNITS = {**DIMENSION_UNITS, **{c: "1" for c in COEFFICIENTS}}
 # Dimensionless may be written "1", "-" or "" in the metadata.
