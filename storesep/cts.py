@@ -17,7 +17,7 @@ import numpy as np
 from . import ejector as ej
 from .frames import dcm_to_euler321, rot_z
 from .loads import LoadHistory, to_coefficients
-from .coefficients import COEFFICIENTS, MOMENTS
+from .coefficients import COEFFICIENTS
 from .placement import ecef_position
 from .store import ejector_feet, load_store, mass_properties, reference_area_ft2, reference_length_ft
 from .units import DEG_PER_RAD
@@ -102,20 +102,17 @@ def run_cts(loads: LoadHistory | None, t_end_s: float, condition: CtsCondition =
         props[f"ic/{r}-rad_sec"] = -props[f"velocities/{r}i-rad_sec"]
 
     mp = mass_properties(props)
-    sref = reference_area_ft2(props) if opt.sref_ft2 is None else opt.sref_ft2
-    lref = reference_length_ft(props) if opt.lref_ft is None else opt.lref_ft
+    s_xml, l_xml = reference_area_ft2(props), reference_length_ft(props)
+    sref = s_xml if opt.sref_ft2 is None else opt.sref_ft2
+    lref = l_xml if opt.lref_ft is None else opt.lref_ft
     qbar = props["aero/qbar-psf"] if opt.qbar_psf is None else opt.qbar_psf
     if loads is not None:
         props["storesep/aero/qbar-override-psf"] = qbar
-    s_xml, l_xml = reference_area_ft2(props), reference_length_ft(props)
 
     def set_loads(t_s):
         if loads is None:
             return
-        c = to_coefficients(loads.at(t_s), loads.kind, qbar, sref, lref)
-        if loads.kind == "coefficients":
-            # to_coefficients keeps the caller's S, d; the XML multiplies by its own.
-            c = {k: v * (sref / s_xml) * ((lref / l_xml) if k in MOMENTS else 1.0) for k, v in c.items()}
+        c = to_coefficients(loads.at(t_s), loads.kind, qbar, sref, lref, s_xml, l_xml)
         for k in COEFFICIENTS:
             props[f"storesep/aero/{k}-input"] = c[k]
 

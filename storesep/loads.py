@@ -133,17 +133,25 @@ def read_load_history(path) -> LoadHistory:
     return LoadHistory(str(path), "coefficients", t, values)
 
 
-def to_coefficients(sample: dict[str, float], kind: str, qbar_psf: float, sref_ft2: float, lref_ft: float):
-    """Coefficient inputs whose product with (qbar, S, d) in the store XML gives the sample's loads."""
+def to_coefficients(sample: dict[str, float], kind: str, qbar_psf: float, sref_ft2: float, lref_ft: float,
+                    xml_sref_ft2: float | None = None, xml_lref_ft: float | None = None):
+    """Coefficient inputs whose product with (qbar, S, d) in the store XML gives the sample's loads.
+
+    ``qbar_psf``: the dynamic pressure the XML multiplies by; ``sref_ft2``, ``lref_ft``: the
+    reference of coefficient rows that carry none of their own; ``xml_sref_ft2``, ``xml_lref_ft``:
+    the XML's own S and d (default: the same as the rows')."""
+    s_x = sref_ft2 if xml_sref_ft2 is None else xml_sref_ft2
+    l_x = lref_ft if xml_lref_ft is None else xml_lref_ft
     if kind == "coefficients":
         q = sample.get("qbar_psf", qbar_psf)
         s = sample.get("sref_ft2", sref_ft2)
         ll = sample.get("lref_ft", lref_ft)
-        # The XML multiplies by its own S and d: rescale so a row's own reference quantities hold.
+        # The XML multiplies by its own qbar, S and d: rescale so a row's own reference quantities hold.
         f_scale = (q * s) / (qbar_psf * sref_ft2)
         m_scale = (q * s * ll) / (qbar_psf * sref_ft2 * lref_ft)
-        return {c: sample[c] * (m_scale if c in MOMENTS else f_scale) for c in COEFFICIENTS}
-    qs, qsl = qbar_psf * sref_ft2, qbar_psf * sref_ft2 * lref_ft
+        return {c: sample[c] * (m_scale if c in MOMENTS else f_scale) * (sref_ft2 / s_x)
+                * ((lref_ft / l_x) if c in MOMENTS else 1.0) for c in COEFFICIENTS}
+    qs, qsl = qbar_psf * s_x, qbar_psf * s_x * l_x
     return {
         "CAT": -sample["fx"] / qs,
         "CY": sample["fy"] / qs,

@@ -65,6 +65,21 @@ def test_coefficients_and_forces_give_the_same_trajectory(tmp_path, eglin_dir):
     assert np.max(np.abs(ta[:, 4:7] - tb[:, 4:7])) < 0.05
 
 
+
+def test_body_loads_do_not_depend_on_the_coefficient_reference(tmp_path):
+    """--sref-ft2/--lref-ft say what a coefficient file's rows are based on; body loads in N and
+    N m carry no reference, so the trajectory must not change with them (it did: the loads were
+    divided by the given S, d and multiplied back by the XML's)."""
+    src = tmp_path / "forces.csv"
+    src.write_text(GOOD_FORCES)
+    a, b = tmp_path / "a.csv", tmp_path / "b.csv"
+    assert replay(src, "-o", a, "--t-end-s", "0.1").returncode == 0
+    r = replay(src, "-o", b, "--t-end-s", "0.1", "--sref-ft2", "4.0", "--lref-ft", "3.0")
+    assert r.returncode == 0, r.stderr
+    (_, ta), (_, tb) = read_traj(a), read_traj(b)
+    assert np.array_equal(ta, tb)
+
+
 BAD = {
     "missing_column": ("t_s,Fx_body_fwd_N,Fy_body_right_N,Fz_body_down_N,Mx_body_roll_Nm,My_body_pitch_Nm\n0,1,2,3,4,5\n0.1,1,2,3,4,5\n",
                        "Mz_body_yaw"),
