@@ -126,9 +126,8 @@ def run_cts(loads: LoadHistory | None, t_end_s: float, condition: CtsCondition =
     set_loads(0.0)
     driver = None
     if opt.ejectors_on:
-        rated = sum(ejectors.rated_force_lbf(f) for f in feet)
         # The CTS frame does not fall: gravity along the rack adds to the travel's acceleration.
-        accel0 = rated / mp.mass_slug + g_down * np.cos(np.radians(condition.alpha_deg))
+        accel0 = ejectors.total_rated_force_lbf() / mp.mass_slug + g_down * np.cos(np.radians(condition.alpha_deg))
         driver = ej.EjectorDriver(props, ejectors, accel0, dt)
     fdm.run_ic()
 
@@ -147,11 +146,11 @@ def run_cts(loads: LoadHistory | None, t_end_s: float, condition: CtsCondition =
         if k == n_steps:
             break
         if driver is not None and not driver.finished:
-            driver.step(k, t, r_rel_c, v_rel_c, c_to_b, w_b)
+            driver.step(t, r_rel_c, v_rel_c, c_to_b, w_b)
         set_loads(t + dt)
         fdm.run()
         if progress is not None:
             progress(k + 1, n_steps)
     info = {"mass_slug": mp.mass_slug, "iyy_slugft2": mp.iyy_slugft2, "gravity_fps2": g_down,
             "ejector_cut_time_s": dict(ejectors.cut_time_s)}
-    return CtsResult(out, ejectors.end_of_stroke_s() if opt.ejectors_on else None, qbar, dt, info)
+    return CtsResult(out, ejectors.end_of_stroke_s(), qbar, dt, info)

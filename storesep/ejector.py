@@ -9,9 +9,9 @@ interval [t_(k+1), t_(k+2)] (docs/DESIGN.md). The caller therefore asks, at t_k,
 the interval ahead; this module predicts the travel over that interval from the current travel,
 its rate and its acceleration (a quadratic, exact for a constant force) and returns the force
 *averaged over the interval* so that the impulse delivered is exactly the impulse up to the
-cut-off instant. With JSBSim's rectangular-Euler rate integrator (Systems/integration.xml) the
-velocity change over a step is exactly dt times the force of that step, so the stroke's impulse
-is exact at any time step.
+cut-off instant. ``NodeSampler`` turns those interval averages into the force samples the
+store's rate integrator (Systems/integration.xml: Adams-Bashforth 2; rectangular Euler also
+handled) needs for that impulse, so the stroke's impulse is exact at any time step.
 
 Pure numpy: the JSBSim side is ``write_to_fdm``.
 """
@@ -26,7 +26,7 @@ import numpy as np
 
 from .errors import InputError
 from .frames import skew
-from .store import Foot
+from .store import EJECTOR_FEET, Foot
 
 CUTOFF_MODES = ("cg", "foot")
 _GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(5)
@@ -46,11 +46,10 @@ class ForceProfile:
 
     def force(self, foot: str, t_s: np.ndarray, travel_ft: np.ndarray) -> np.ndarray:
         x = t_s if self.kind == "time" else travel_ft
-        f = np.interp(x, self.abscissa, self.force_lbf[foot], left=self.force_lbf[foot][0], right=0.0)
-        return np.where(x > self.abscissa[-1], 0.0, f)
+        return np.interp(x, self.abscissa, self.force_lbf[foot], right=0.0)
 
 
-def read_profile(path, feet=("fwd", "aft")) -> ForceProfile:
+def read_profile(path, feet=EJECTOR_FEET) -> ForceProfile:
     """CSV with columns ``t_s`` or ``travel_ft``, then ``<foot>_lbf`` for every foot."""
     path = Path(path)
     if not path.is_file():
@@ -107,7 +106,6 @@ class Ejectors:
     cutoff: str = "cg"
     profile: ForceProfile | None = None
     force_lbf: dict[str, float] = field(default_factory=dict)  # per-foot forces replacing the rated ones
-    t_release_s: float = 0.0
     cut_time_s: dict[str, float] = field(default_factory=dict)
 
     def __post_init__(self):
@@ -119,27 +117,34 @@ class Ejectors:
         self.rack_axis_c = np.asarray(self.rack_axis_c, float) / n
         self._prev: TravelState | None = None
 
-    @property
-    def names(self):
-        return [f.name for f in self.feet]
-
     def rated_force_lbf(self, foot: Foot) -> float:
         return self.force_lbf.get(foot.name, foot.rated_force_lbf)
+
+    def total_rated_force_lbf(self) -> float:
+        return sum(self.rated_force_lbf(f) for f in self.feet)
 
     def done(self) -> bool:
         return len(self.cut_time_s) == len(self.feet)
 
     def end_of_stroke_s(self) -> float | None:
         """Time since release when the last foot let go, or None while the stroke lasts."""
-        return max(self.cut_time_s.values()) - self.t_release_s if self.done() else None
+        return max(self.cut_time_s.values()) if self.done() else None
 
     # -- kinematics -----------------------------------------------------------------------
-    def travel(self, t_s, r_rel_c, v_rel_c, c_to_b, c_to_b0, w_rel_b) -> TravelState:
+    def begin(self, accel0_fps2: float) -> TravelState:
+        """The state at release (t = 0): no travel, no rate, and the acceleration estimated
+        before any step has been flown (rated forces / mass, gravity)."""
+        n = len(self.feet)
+        self._prev = TravelState(0.0, np.zeros(n), np.zeros(n), np.full(n, accel0_fps2))
+        return self._prev
+
+    def travel(self, t_s, r_rel_c, v_rel_c, c_to_b, w_rel_b) -> TravelState:
         """Travel of each foot (or of the CG) along the rack axis, from the relative state.
 
-        r_rel_c, v_rel_c: CG displacement from carriage and its rate, carrier axes;
-        c_to_b, c_to_b0: carrier-to-store matrices now and at carriage; w_rel_b: store rate
-        relative to the carrier, store body axes.
+        r_rel_c, v_rel_c: CG displacement from carriage and its rate, carrier axes; c_to_b:
+        carrier-to-store matrix (identity at carriage); w_rel_b: store rate relative to the
+        carrier, store body axes. Acceleration: from the rate's change since the last call
+        (that of the last state at a repeated time, of ``begin`` at the first call).
         """
         d = self.rack_axis_c
         s_cg, sd_cg = d @ r_rel_c, d @ v_rel_c
@@ -147,8 +152,8 @@ class Ejectors:
             s = np.full(len(self.feet), s_cg)
             sd = np.full(len(self.feet), sd_cg)
         else:
-            b_to_c, b0_to_c = c_to_b.T, c_to_b0.T
-            s = np.array([s_cg + d @ ((b_to_c - b0_to_c) @ f.r_cg_to_foot_b_ft) for f in self.feet])
+            b_to_c = c_to_b.T
+            s = np.array([s_cg + d @ ((b_to_c - np.eye(3)) @ f.r_cg_to_foot_b_ft) for f in self.feet])
             sd = np.array([sd_cg + d @ (b_to_c @ np.cross(w_rel_b, f.r_cg_to_foot_b_ft)) for f in self.feet])
         if self._prev is None or t_s <= self._prev.t_s:
             acc = np.zeros(len(self.feet)) if self._prev is None else self._prev.accel_fps2
@@ -157,10 +162,6 @@ class Ejectors:
         state = TravelState(t_s, s, sd, acc)
         self._prev = state
         return state
-
-    def seed_acceleration(self, state: TravelState, accel_fps2: float) -> None:
-        """Acceleration estimate before any step has been taken (rated forces / mass, gravity)."""
-        state.accel_fps2 = np.full(len(self.feet), accel_fps2)
 
     # -- forces ---------------------------------------------------------------------------
     def interval_forces_lbf(self, t_a: float, t_b: float, state: TravelState):
@@ -205,7 +206,7 @@ class Ejectors:
         if self.profile is None:
             return rated * (t_b - t_a)
         t = 0.5 * (t_b - t_a) * _GAUSS_X + 0.5 * (t_a + t_b)
-        f = self.profile.force(foot.name, t - self.t_release_s, state.at(t)[i])
+        f = self.profile.force(foot.name, t, state.at(t)[i])
         return float(0.5 * (t_b - t_a) * (_GAUSS_W @ f))
 
 
@@ -260,10 +261,9 @@ class EjectorDriver:
     """
 
     def __init__(self, props, ejectors: Ejectors, accel0_fps2: float, dt_s: float):
-        self.props, self.ejectors, self.dt_s, self.accel0 = props, ejectors, dt_s, accel0_fps2
-        n = len(ejectors.feet)
-        self.sampler = NodeSampler(props["simulation/integrator/rate/translational"], n)
-        state0 = TravelState(0.0, np.zeros(n), np.zeros(n), np.full(n, accel0_fps2))
+        self.props, self.ejectors, self.dt_s = props, ejectors, dt_s
+        self.sampler = NodeSampler(props["simulation/integrator/rate/translational"], len(ejectors.feet))
+        state0 = ejectors.begin(accel0_fps2)
         self.first = ejectors.interval_forces_lbf(0.0, dt_s, state0)  # (interval averages, last)
         self.samples = self.sampler.samples(*self.first)
         write_to_fdm(props, ejectors, self.samples, ejectors.rack_axis_c)
@@ -273,13 +273,11 @@ class EjectorDriver:
         """Every foot has let go and the zero force after its last sample is written."""
         return bool(np.all(self.sampler.off)) and not np.any(self.samples)
 
-    def step(self, k: int, t_s: float, r_rel_c, v_rel_c, c_to_b, w_rel_b):
-        """At step k (time t_s, the store's relative state now): write the force of
-        [t + dt, t + 2 dt]; returns that interval's (averages, last) for a reaction on the carrier."""
+    def step(self, t_s: float, r_rel_c, v_rel_c, c_to_b, w_rel_b):
+        """At time t_s (the store's relative state now): write the force of [t + dt, t + 2 dt];
+        returns that interval's (averages, last) for a reaction on the carrier."""
         dt = self.dt_s
-        travel = self.ejectors.travel(t_s, r_rel_c, v_rel_c, c_to_b, np.eye(3), w_rel_b)
-        if k == 0:
-            self.ejectors.seed_acceleration(travel, self.accel0)
+        travel = self.ejectors.travel(t_s, r_rel_c, v_rel_c, c_to_b, w_rel_b)
         avg, last = self.ejectors.interval_forces_lbf(t_s + dt, t_s + 2 * dt, travel)
         self.samples = self.sampler.samples(avg, last)
         direction_b = predicted_c_to_b(c_to_b, w_rel_b, 1.5 * dt) @ self.ejectors.rack_axis_c

@@ -232,7 +232,7 @@ def run_release(scn: Scenario, history_every_s: float | None = 0.05, progress=No
                            force_lbf=dict(scn.ejector_force_lbf))
     # Forces for the first interval go in before the store's run_ic (see module docstring); the
     # aircraft falls with the store, so only the rated forces accelerate the travel at first.
-    driver = ej.EjectorDriver(ps, ejectors, sum(ejectors.rated_force_lbf(f) for f in feet) / mp.mass_slug, dt)
+    driver = ej.EjectorDriver(ps, ejectors, ejectors.total_rated_force_lbf() / mp.mass_slug, dt)
     f0, last0 = driver.first
     place(fdm_s, ps, r_s0, c_a, v_s0, w_s0)
     st = _Body(ps)
@@ -340,7 +340,7 @@ def run_release(scn: Scenario, history_every_s: float | None = 0.05, progress=No
                                   c_a.T @ np.array([0.0, pa["forces/fby-external-lbs"], pa["forces/fbz-external-lbs"]])))
         if ejector_on:
             stroke_steps_recorded = k + 4
-            avg, last = driver.step(k, t, np.array(r_rel), np.array(v_rel), np.array(a_to_s).reshape(3, 3),
+            avg, last = driver.step(t, np.array(r_rel), np.array(v_rel), np.array(a_to_s).reshape(3, 3),
                                     np.array(w_rel))
             forces = tuple(driver.samples)
             if reaction is not None:
