@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
@@ -19,7 +18,7 @@ from .clearance import Box
 from .errors import InputError
 from .tomlio import read_toml
 from .frames import euler321_to_dcm, structural_in_to_body_ft
-from .geometry import CarrierGeometry, Panel, load_geometry
+from .geometry import CarrierGeometry, Panel
 from .paths import AIRCRAFT_DIR
 from .units import IN_PER_FT
 
@@ -29,9 +28,6 @@ from .units import IN_PER_FT
 class ClearanceConfig:
     parts: list[Box]  # carrier body axes about the geometry reference point, safety factor applied
     store_boxes: list[Box]  # store body axes about its CG, safety factor applied
-    part_factor: float
-    store_factor: float
-    source: str
 
 
 def _num(path, table, key, where, default=None, positive=False):
@@ -83,9 +79,9 @@ def _panel_strips(geom, panel: Panel, side: str, n: int, half_thickness: float, 
     return boxes
 
 
-def store_boxes(store_model: str, cg_x_in: float, path=None) -> list[Box]:
+def store_boxes(store_model: str, cg_x_in: float) -> list[Box]:
     """The store's boxes in store body axes about the CG (``cg_x_in`` read from JSBSim)."""
-    path = Path(path) if path else AIRCRAFT_DIR / store_model / "clearance.toml"
+    path = AIRCRAFT_DIR / store_model / "clearance.toml"
     doc = read_toml(path, "clearance")
     boxes = doc.get("box")
     if not isinstance(boxes, list) or not boxes:
@@ -106,10 +102,8 @@ def store_boxes(store_model: str, cg_x_in: float, path=None) -> list[Box]:
     return out
 
 
-def load_clearance(carrier: str, store_model: str, store_cg_x_in: float, geometry: CarrierGeometry | None = None,
-                   path=None) -> ClearanceConfig:
-    path = Path(path) if path else AIRCRAFT_DIR / carrier / "clearance.toml"
-    geom = geometry or load_geometry(AIRCRAFT_DIR / carrier / "geometry.toml")
+def load_clearance(carrier: str, store_model: str, store_cg_x_in: float, geom: CarrierGeometry) -> ClearanceConfig:
+    path = AIRCRAFT_DIR / carrier / "clearance.toml"
     doc = read_toml(path, "clearance")
     safety = doc.get("safety", {})
     part_f = _num(path, safety, "part_factor", "safety", 1.0, positive=True)
@@ -141,7 +135,7 @@ def load_clearance(carrier: str, store_model: str, store_cg_x_in: float, geometr
     hw = _num(path, pyl, "half_width_ft", "pylons", 0.25, positive=True)
     for name in pyl.get("stations", []):
         st = geom.station(name)
-        parts.append(structural_box(geom, f"pylon_{st.name}", (st.pylon_le_x_ft, st.pylon_le_x_ft + st.pylon_chord_ft),
+        parts.append(structural_box(geom, pylon_name(st.name), (st.pylon_le_x_ft, st.pylon_le_x_ft + st.pylon_chord_ft),
                                     (st.y_ft - hw, st.y_ft + hw), (st.pylon_z_bottom_ft, st.pylon_z_top_ft)))
 
     sboxes = store_boxes(store_model, store_cg_x_in)
@@ -162,8 +156,7 @@ def load_clearance(carrier: str, store_model: str, store_cg_x_in: float, geometr
     dup = {n for n in names if names.count(n) > 1}
     if dup:
         raise InputError(path, f"duplicate box names {sorted(dup)}")
-    return ClearanceConfig([p.scaled(part_f) for p in parts], [b.scaled(store_f) for b in sboxes], part_f, store_f,
-                           str(path))
+    return ClearanceConfig([p.scaled(part_f) for p in parts], [b.scaled(store_f) for b in sboxes])
 
 
 def pylon_name(station: str) -> str:

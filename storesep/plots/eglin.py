@@ -3,11 +3,9 @@ of the four CFD load histories against the CFD 6-DOF trajectory and the seed's C
 
 from __future__ import annotations
 
-from ..validation.eglin import CFD_COLUMNS, MIRRORED, SEED_COLUMNS, UNITS, EglinValidation
+from ..validation.eglin import CFD_COLUMNS, CHANNELS, MIRRORED, SEED_COLUMNS, UNITS, EglinValidation
 from ._mpl import plt
 
-PANELS = ("x_ft", "y_ft", "z_ft", "psi_deg", "theta_deg", "phi_deg",
-          "u_frame_fps", "v_frame_fps", "w_frame_fps", "p_rad_s", "q_rad_s", "r_rad_s")
 LABELS = {"x_ft": "x", "y_ft": "y", "z_ft": "z", "psi_deg": "yaw psi", "theta_deg": "pitch theta",
           "phi_deg": "roll phi", "u_frame_fps": "u (frame axes)", "v_frame_fps": "v (frame axes)",
           "w_frame_fps": "w (frame axes)", "p_rad_s": "p", "q_rad_s": "q", "r_rad_s": "r"}
@@ -17,7 +15,7 @@ def validation_figure(v: EglinValidation, path=None):
     fig, axes = plt.subplots(4, 3, figsize=(13, 12), sharex=True)
     styles = {"M095_A0": dict(color="C0", lw=2.0), "M095_A4": dict(color="C0", lw=1.0, ls="--"),
               "M085_A0": dict(color="C2", lw=1.0), "M085_A4": dict(color="C2", lw=1.0, ls="--")}
-    for ax, ch in zip(axes.ravel(), PANELS):
+    for ax, ch in zip(axes.ravel(), CHANNELS):
         for key, sim in v.sims.items():
             ax.plot(sim["t_s"], sim[ch], label=f"storesep, CFD loads {key}", **styles.get(key, {}))
         if ch in CFD_COLUMNS:

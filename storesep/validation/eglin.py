@@ -22,7 +22,7 @@ import numpy as np
 
 from ..cts import CtsCondition, CtsOptions, CtsResult, run_cts
 from ..errors import InputError
-from ..frames import euler321_to_dcm
+from ..frames import euler321_to_dcm_many
 from ..loads import read_load_history
 from ..paths import DATA_DIR, shared_data
 
@@ -33,6 +33,7 @@ SEED_POSITION = DATA_DIR / "eglin_seed" / "seed_table_3_3_cts_position_attitude.
 SEED_VELOCITY = DATA_DIR / "eglin_seed" / "seed_table_3_4_cts_velocity_rates.csv"
 CHANNELS = ("x_ft", "y_ft", "z_ft", "psi_deg", "theta_deg", "phi_deg",
             "u_frame_fps", "v_frame_fps", "w_frame_fps", "p_rad_s", "q_rad_s", "r_rad_s")
+FRAME_VELOCITIES = ("u_frame_fps", "v_frame_fps", "w_frame_fps")  # formed from the body velocities
 MIRRORED = ("y_ft", "psi_deg", "phi_deg", "v_frame_fps", "p_rad_s", "r_rad_s")
 CFD_COLUMNS = {"x_ft": "dx_fwd_ft", "y_ft": "dy_right_ft", "z_ft": "dz_down_ft",
                "psi_deg": "yaw_deg_noseRight", "theta_deg": "pitch_deg_noseUp",
@@ -54,7 +55,7 @@ def condition_from_name(name: str) -> CtsCondition:
     if not m:
         raise InputError(name, "file name does not carry _M<mach>_A<alpha> (e.g. _M095_A0)")
     mach = float(f"{m.group(1)}.{m.group(2)}")
-    return CtsCondition(mach=mach, altitude_ft=26000.0, alpha_deg=float(m.group(3).replace("p", ".")))
+    return CtsCondition(mach=mach, alpha_deg=float(m.group(3).replace("p", ".")))
 
 
 def read_table(path) -> dict[str, np.ndarray]:
@@ -71,11 +72,12 @@ def read_table(path) -> dict[str, np.ndarray]:
 def channels_of(res: CtsResult) -> dict[str, np.ndarray]:
     """The comparison channels of a replay (velocities turned into frame axes)."""
     out = {"t_s": res.column("t_s")}
-    for c in ("x_ft", "y_ft", "z_ft", "psi_deg", "theta_deg", "phi_deg", "p_rad_s", "q_rad_s", "r_rad_s"):
-        out[c] = res.column(c)
+    for c in CHANNELS:
+        if c not in FRAME_VELOCITIES:
+            out[c] = res.column(c)
     v_b = np.stack([res.column("u_fps"), res.column("v_fps"), res.column("w_fps")], axis=1)
-    ang = np.radians(np.stack([res.column("psi_deg"), res.column("theta_deg"), res.column("phi_deg")], axis=1))
-    v_c = np.array([euler321_to_dcm(*a).T @ v for a, v in zip(ang, v_b)])
+    c_to_b = euler321_to_dcm_many(*np.radians([res.column("psi_deg"), res.column("theta_deg"), res.column("phi_deg")]))
+    v_c = (np.transpose(c_to_b, (0, 2, 1)) @ v_b[:, :, None])[:, :, 0]
     out["u_frame_fps"], out["v_frame_fps"], out["w_frame_fps"] = v_c.T
     return out
 
