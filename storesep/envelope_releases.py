@@ -5,12 +5,11 @@ flown from pristine models (local processes or a Dask cluster), and the outputs:
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 from . import __version__
 from .envelope import PARAMETERS, Evaluation, rounds_needed, search
 from .errors import InputError
-from .trajectory_io import write_csv_atomic
+from .trajectory_io import output_folder, write_csv_atomic
 
 ENVELOPE_COLUMNS = ("mach", "altitude_ft", "parameter", "status", "cleared_value", "first_unsafe_value",
                     "tolerance", "criterion", "releases")
@@ -66,10 +65,7 @@ def run_envelope(base: dict, parameter: str, machs, altitudes_ft, lo: float, hi:
     lo, hi = sorted((lo, hi))
     side = PARAMETERS[parameter][1] if find is None else ("low" if find == "highest" else "high")
     safe_end, unsafe_end = (lo, hi) if side == "low" else (hi, lo)
-    out = Path(out_dir)
-    if out.exists() and not out.is_dir():
-        raise InputError(out, "--output must be a folder")
-    out.mkdir(parents=True, exist_ok=True)
+    out = output_folder(out_dir)
     nominal_lbf = Nominal.read().ejector_lbf if parameter == "ejector_ratio" else {}
     keys = [(float(m), float(a)) for a in altitudes_ft for m in machs]
     flown = []

@@ -17,14 +17,9 @@ Outputs in the output folder:
 
 from __future__ import annotations
 
-import csv
-import io
 import json
 import math
-import os
 import sys
-import time
-import traceback
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -35,7 +30,7 @@ from .errors import InputError
 from .massdisp import MASS_INPUTS, NominalMass, solve_weights_lbf, weight_properties
 from .mc_config import INPUTS, MonteCarloConfig
 from .coefficients import COEFFICIENTS
-from .trajectory_io import write_csv_atomic
+from .trajectory_io import RowAppender, output_folder, read_rows, write_csv_atomic
 
 OUTPUT_COLUMNS = (
     "verdict", "reason", "trim_status", "contact", "min_miss_distance_ft", "min_miss_part", "min_miss_time_s",
@@ -139,17 +134,14 @@ def _row_from_result(res) -> dict:
 
 def run_one(job) -> dict:
     """Fly one run (a worker's task): ``job`` = (run number, Scenario, inputs as flown)."""
-    from .release import CaseFailure, run_release
+    from .release import failure_fields, run_release
 
     run, scn, flown = job
     row = {"run": run, **flown}
     try:
         row.update(_row_from_result(run_release(scn, history_every_s=None)))
-    except (InputError, CaseFailure) as exc:
-        row.update(verdict="failed", reason=str(exc), trim_status="failed" if isinstance(exc, CaseFailure) else "")
     except Exception as exc:  # noqa: BLE001 - a Monte Carlo records every failure and goes on
-        last = traceback.extract_tb(exc.__traceback__)[-1]
-        row.update(verdict="failed", reason=f"{type(exc).__name__}: {exc} ({Path(last.filename).name}:{last.lineno})")
+        row.update(failure_fields(exc))
     return row
 
 
@@ -180,22 +172,6 @@ def _fmt(v) -> str:
     return str(v)
 
 
-def read_runs(path: Path) -> list[dict]:
-    """Rows already in runs.csv (a torn last line is dropped)."""
-    if not path.exists():
-        return []
-    text = path.read_text()
-    rows = list(csv.reader(io.StringIO(text)))
-    if not rows or tuple(rows[0]) != RUN_COLUMNS:
-        raise InputError(path, "exists but is not a storesep Monte Carlo runs file of this version "
-                               "(use another --output folder)")
-    vi = RUN_COLUMNS.index("verdict")
-    out = [dict(zip(RUN_COLUMNS, r)) for r in rows[1:] if len(r) == len(RUN_COLUMNS) and r[vi]]
-    if not text.endswith("\n") or len(out) != len(rows) - 1:
-        write_csv_atomic(path, RUN_COLUMNS, [[r[c] for c in RUN_COLUMNS] for r in out])
-    return out
-
-
 def _guard(out: Path, cfg: MonteCarloConfig, nominal: Nominal) -> None:
     path = out / "montecarlo_config.json"
     doc = {"storesep_version": __version__, "config_sha256": cfg.digest(), "source": cfg.source, "seed": cfg.seed,
@@ -218,21 +194,16 @@ def run_montecarlo(cfg: MonteCarloConfig, out_dir, workers: int = 1, figures: bo
     """Run (or finish) a Monte Carlo into ``out_dir``; returns the summary."""
     from .runner import stream
 
-    out = Path(out_dir)
-    if out.exists() and not out.is_dir():
-        raise InputError(out, "--output must be a folder")
-    out.mkdir(parents=True, exist_ok=True)
+    out = output_folder(out_dir)
     nominal = Nominal.read()
     jobs = build_jobs(cfg, nominal)
     _guard(out, cfg, nominal)
     path = out / "runs.csv"
-    done = {int(r["run"]): r for r in read_runs(path)}
+    done = {int(r["run"]): r for r in read_rows(path, RUN_COLUMNS, "Monte Carlo runs file")}
     pending = [j for j in jobs if j[0] not in done]
-    new = not path.exists()
-    fh = path.open("a", newline="")
-    w = csv.writer(fh)
-    if new:
-        w.writerow(RUN_COLUMNS)
+    # fsync'd at most every 2 s (a power cut loses at most 2 s of runs): an fsync per row would
+    # cost more than a release.
+    appender = RowAppender(path, RUN_COLUMNS, fsync_every_s=2.0)
     bar = None
     if progress:
         from tqdm import tqdm
@@ -240,17 +211,9 @@ def run_montecarlo(cfg: MonteCarloConfig, out_dir, workers: int = 1, figures: bo
         bar = tqdm(total=len(jobs), initial=len(jobs) - len(pending), unit="run", file=sys.stderr,
                    desc="montecarlo", dynamic_ncols=True)
 
-    synced = [time.monotonic()]
-
     def finish(row):
         text = {c: _fmt(row.get(c)) for c in RUN_COLUMNS}
-        w.writerow([text[c] for c in RUN_COLUMNS])
-        # Flushed every row (a killed run loses none); fsync'd at most every 2 s (a power cut
-        # loses at most 2 s of runs): an fsync per row would cost more than a release.
-        fh.flush()
-        if time.monotonic() - synced[0] > 2.0:
-            os.fsync(fh.fileno())
-            synced[0] = time.monotonic()
+        appender.add(text)
         done[int(row["run"])] = text
         if bar is not None:
             bar.update(1)
@@ -265,7 +228,7 @@ def run_montecarlo(cfg: MonteCarloConfig, out_dir, workers: int = 1, figures: bo
                 for row in rows:
                     finish(row)
     finally:
-        fh.close()
+        appender.close()
         if bar is not None:
             bar.close()
     ordered = [done[j[0]] for j in jobs if j[0] in done]

@@ -18,7 +18,9 @@ all of them without the extension. Both give bit-identical histories (tests/test
 from __future__ import annotations
 
 import time
+import traceback
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
@@ -55,6 +57,16 @@ _COL = {c: i for i, c in enumerate(HISTORY_COLUMNS)}
 
 class CaseFailure(Exception):
     """A case that cannot be flown (trim failed, bad input): recorded as verdict 'failed'."""
+
+
+def failure_fields(exc: BaseException) -> dict:
+    """How a case that raised reads in a results table (sweeps and Monte Carlo record every
+    failure and go on): verdict 'failed', the reason, and the trim status where the trim failed.
+    Anything but bad input or a failed trim also names where it was raised."""
+    if isinstance(exc, (InputError, CaseFailure)):
+        return {"verdict": "failed", "reason": str(exc), "trim_status": "failed" if isinstance(exc, CaseFailure) else ""}
+    last = traceback.extract_tb(exc.__traceback__)[-1]
+    return {"verdict": "failed", "reason": f"{type(exc).__name__}: {exc} ({Path(last.filename).name}:{last.lineno})"}
 
 
 @dataclass

@@ -10,20 +10,15 @@ the cases finish, resumable, with a report folder at the end.
 
 from __future__ import annotations
 
-import csv
-import io
 import json
 import math
-import os
 import sys
-import traceback
 from pathlib import Path
 
 from . import __version__
 from .cases import INPUT_COLUMNS, scenario_from_case
-from .errors import InputError
 from .runner import stream
-from .trajectory_io import write_csv_atomic
+from .trajectory_io import RowAppender, output_folder, read_rows, write_csv_atomic
 
 RESULT_COLUMNS = INPUT_COLUMNS + (
     "trim_status", "verdict", "reason", "min_miss_distance_ft", "min_miss_part", "min_miss_time_s",
@@ -47,18 +42,14 @@ def _fmt(v):
 
 def run_case(case: dict, out_dir: str | None = None, figures: bool = False) -> dict:
     """Fly one case; always returns a results row (failures included)."""
-    from .release import CaseFailure, run_release
+    from .release import failure_fields, run_release
 
     row = {k: case.get(k) for k in INPUT_COLUMNS}
     try:
         scn = scenario_from_case(case)
         res = run_release(scn)
-    except (InputError, CaseFailure) as exc:
-        row.update(verdict="failed", reason=str(exc), trim_status="failed" if isinstance(exc, CaseFailure) else "")
-        return row
     except Exception as exc:  # noqa: BLE001 - a sweep records every failure and goes on
-        last = traceback.extract_tb(exc.__traceback__)[-1]
-        row.update(verdict="failed", reason=f"{type(exc).__name__}: {exc} ({Path(last.filename).name}:{last.lineno})")
+        row.update(failure_fields(exc))
         return row
     m, t = res.metrics, res.trim
     row.update({k: m.get(k) for k in RESULT_COLUMNS if k in m})
@@ -77,57 +68,14 @@ def _run_star(args):
     return run_case(*args)
 
 
-def read_results(path: Path) -> list[dict]:
-    """Rows already in a results file; a torn last line (a kill mid-write) is dropped."""
-    if not path.exists():
-        return []
-    text = path.read_text()
-    rows = list(csv.reader(io.StringIO(text)))
-    if not rows or tuple(rows[0]) != RESULT_COLUMNS:
-        raise InputError(path, "exists but is not a storesep results file of this version "
-                               "(use another --output folder)")
-    out = []
-    for r in rows[1:]:
-        if len(r) == len(RESULT_COLUMNS) and r[RESULT_COLUMNS.index("verdict")]:
-            out.append(dict(zip(RESULT_COLUMNS, r)))
-    if not text.endswith("\n") or len(out) != len(rows) - 1:
-        write_csv_atomic(path, RESULT_COLUMNS, [[row[c] for c in RESULT_COLUMNS] for row in out])
-    return out
-
-
-class _Appender:
-    def __init__(self, path: Path):
-        new = not path.exists()
-        self.fh = path.open("a", newline="")
-        self.w = csv.writer(self.fh)
-        if new:
-            self.w.writerow(RESULT_COLUMNS)
-            self._sync()
-
-    def _sync(self):
-        self.fh.flush()
-        os.fsync(self.fh.fileno())
-
-    def add(self, text: dict):
-        """One row, already formatted (``_fmt``)."""
-        self.w.writerow([text[c] for c in RESULT_COLUMNS])
-        self._sync()
-
-    def close(self):
-        self.fh.close()
-
-
 def run_sweep(cases: list[dict], out_dir, workers: int = 1, figures: bool = True, progress: bool = True,
               executor=None) -> list[dict]:
     """Run (or finish) a sweep into ``out_dir``; returns the rows in matrix order."""
-    out = Path(out_dir)
-    if out.exists() and not out.is_dir():
-        raise InputError(out, "--output must be a folder")
-    out.mkdir(parents=True, exist_ok=True)
+    out = output_folder(out_dir)
     results = out / "results.csv"
-    done = {r["name"]: r for r in read_results(results)}
+    done = {r["name"]: r for r in read_rows(results, RESULT_COLUMNS, "results file")}
     pending = [c for c in cases if c["name"] not in done]
-    appender = _Appender(results)
+    appender = RowAppender(results, RESULT_COLUMNS)
     bar = None
     if progress:
         from tqdm import tqdm
