@@ -26,9 +26,7 @@ CASE_KEYS = {
 DEFAULTS = {"mach": 0.8, "altitude_ft": 10000.0, "maneuver": "level", "station": "7", "run_time_s": 3.0,
             "dt_s": 1.0 / 600.0, "cutoff": "cg", "store_rates": "aircraft", "release_time_s": 0.0,
             "coupling": "two-way"}
-INPUT_COLUMNS = ("name", "mach", "altitude_ft", "maneuver", "gamma_deg", "nz", "phi_deg", "station",
-                 "ejector_fwd_lbf", "ejector_aft_lbf", "run_time_s", "dt_s", "cutoff", "store_rates",
-                 "release_time_s", "coupling")
+INPUT_COLUMNS = tuple(CASE_KEYS)  # the results table's input columns, in this order
 
 
 def _fmt(v) -> str:
@@ -55,7 +53,8 @@ def seed_cases() -> list[dict]:
     return [DEFAULTS | c for c in out]
 
 
-def _check_value(src, where, key, value):
+def check_value(src, where, key, value):
+    """One value (or list of values) of a case key, checked and normalised; InputError otherwise."""
     kind = CASE_KEYS.get(key)
     if kind is None:
         raise InputError(src, f"{where}: unknown key '{key}' (known: {', '.join(CASE_KEYS)})")
@@ -85,14 +84,14 @@ def read_matrix(path) -> list[dict]:
     unknown = set(doc) - {"defaults", "cases"}
     if unknown:
         raise InputError(path, f"unknown table(s) {sorted(unknown)}: expected [defaults] and [[cases]]")
-    defaults = {k: _check_value(path, "[defaults]", k, v) for k, v in doc.get("defaults", {}).items()}
+    defaults = {k: check_value(path, "[defaults]", k, v) for k, v in doc.get("defaults", {}).items()}
     tables = doc.get("cases", [])
     if not isinstance(tables, list) or not tables:
         raise InputError(path, "no [[cases]] table")
     cases = []
     for i, tab in enumerate(tables):
         where = f"[[cases]] number {i + 1}"
-        entries = {k: _check_value(path, where, k, v) for k, v in tab.items()}
+        entries = {k: check_value(path, where, k, v) for k, v in tab.items()}
         merged = DEFAULTS | defaults | entries
         lists = {k: v for k, v in merged.items() if isinstance(v, list)}
         base = merged.get("name") or f"case{i + 1}"
@@ -125,20 +124,22 @@ def scenario_from_case(case: dict, aircraft: str = "f16") -> Scenario:
         if case.get("nz") is None:
             raise InputError(name, "maneuver 'pullup' needs nz")
         cond = TrimCondition(mach=mach, alt_ft=alt, gamma_deg=gamma or 0.0, nz=case["nz"], name=name)
-    else:
+    elif m == "turn":
         if case.get("phi_deg") is None:
             raise InputError(name, "maneuver 'turn' needs phi_deg")
         cond = TrimCondition(mach=mach, alt_ft=alt, phi_deg=case["phi_deg"], name=name)
+    else:
+        raise InputError(name, f"maneuver '{m}', expected one of {', '.join(MANEUVERS)}")
     cond.validate()
-    run = case.get("run_time_s", 3.0)
+    run = case.get("run_time_s", DEFAULTS["run_time_s"])
     if not run > 0:
         raise InputError(name, f"run_time_s must be positive, got {run}")
     dt = case.get("dt_s", DEFAULTS["dt_s"])
     if not dt > 0:
         raise InputError(name, f"dt_s must be positive, got {dt}")
     forces = {f: case[f"ejector_{f}_lbf"] for f in ("fwd", "aft") if case.get(f"ejector_{f}_lbf") is not None}
+    d = DEFAULTS | {k: v for k, v in case.items() if v is not None}
     return Scenario(name=name, source=f"case {name}", aircraft=aircraft, trim=cond, maneuver=m,
-                    station=str(case.get("station", "7")), release_time_s=case.get("release_time_s", 0.0),
-                    run_time_s=run, dt_s=dt, ejector_force_lbf=forces, cutoff=case.get("cutoff", "cg"),
-                    store_rates=case.get("store_rates", "aircraft"), separation_distance_ft=SEPARATION_DISTANCE_FT,
-                    coupling=case.get("coupling", "two-way"))
+                    station=str(d["station"]), release_time_s=d["release_time_s"], run_time_s=run, dt_s=dt,
+                    ejector_force_lbf=forces, cutoff=d["cutoff"], store_rates=d["store_rates"],
+                    separation_distance_ft=SEPARATION_DISTANCE_FT, coupling=d["coupling"])

@@ -40,7 +40,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .cases import CASE_KEYS, DEFAULTS
+from .cases import DEFAULTS, check_value
 from .errors import InputError
 from .tomlio import read_toml
 from .coefficients import COEFFICIENTS
@@ -150,18 +150,9 @@ def parse_dispersion(src, name, spec) -> Dispersion:
 def _base_case(src, table) -> dict:
     case = dict(DEFAULTS)
     for k, v in table.items():
-        kind = CASE_KEYS.get(k)
-        if kind is None:
-            raise InputError(src, f"[base]: unknown key '{k}' (known: {', '.join(CASE_KEYS)})")
         if isinstance(v, list):
             raise InputError(src, f"[base]: '{k}' is a list; a Monte Carlo base is one case")
-        if kind is float:
-            v = _number(src, f"[base] {k}", v)
-        elif k == "station" and isinstance(v, (int, float)) and not isinstance(v, bool):
-            v = f"{v:g}"
-        elif not isinstance(v, str):
-            raise InputError(src, f"[base] {k} = {v!r}, expected a string")
-        case[k] = v
+        case[k] = check_value(src, "[base]", k, v)  # the matrix's checks: keys, types, maneuvers
     case.setdefault("name", "base")
     return case
 

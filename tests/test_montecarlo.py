@@ -159,6 +159,8 @@ def test_mass_dispersion_read_back_from_jsbsim_equals_the_request(tmp_path, requ
      "needs a pull-up base case"),
     ("[montecarlo]\nseed = -1\nn = 2\n" + BASE, "seed"),
     ("[montecarlo]\nseed = 1\nn = 2\n", "exactly one base"),
+    # the base case goes through the sweep matrix's checks (it flew an unknown maneuver as a turn)
+    ("[montecarlo]\nseed = 1\nn = 2\n" + BASE.replace("[base]\n", "[base]\nmaneuver = 'bogus'\n"), "maneuver 'bogus'"),
 ])
 def test_bad_input_is_one_line_exit_2(tmp_path, text, fragment):
     """Through the CLI: its own message naming the file and field, status 2, no traceback."""

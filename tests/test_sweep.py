@@ -63,6 +63,13 @@ def test_unknown_key_is_one_clear_error(tmp_path):
         read_matrix(p)
 
 
+def test_an_unknown_maneuver_is_refused_not_flown_as_a_turn():
+    from storesep.cases import DEFAULTS, scenario_from_case
+
+    with pytest.raises(InputError, match="maneuver 'bogus', expected one of"):
+        scenario_from_case(DEFAULTS | {"name": "x", "maneuver": "bogus", "phi_deg": 10.0})
+
+
 def _rows(path):
     with open(path, newline="") as fh:
         return list(csv.DictReader(fh))
