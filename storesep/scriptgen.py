@@ -11,8 +11,7 @@ from pathlib import Path
 
 from .paths import AIRCRAFT_DIR, SCRIPTS_DIR
 from .scenario import Scenario
-
-_TRIM_MODE = {"level": 1, "climb": 1, "descent": 1, "pullup": 3, "turn": 5}
+from .trim import JSBSIM_MODE
 
 
 def init_name(scn: Scenario) -> str:
@@ -48,7 +47,7 @@ def script_xml(scn: Scenario, description: str = "") -> str:
         sets.append(f'<set name="ic/targetNlf" value="{c.nz:.6g}"/>')
     if scn.maneuver == "turn":
         sets.append(f'<set name="ic/phi-deg" value="{c.phi_deg:.6g}"/>')
-    sets.append(f'<set name="simulation/do_simple_trim" value="{_TRIM_MODE[scn.maneuver]}"/>')
+    sets.append(f'<set name="simulation/do_simple_trim" value="{JSBSIM_MODE[scn.maneuver]}"/>')
     ej = "".join(f' {f}_lbf="{v:.6g}"' for f, v in sorted(scn.ejector_force_lbf.items()))
     ejectors = f'\n    <ejectors{ej} cutoff="{scn.cutoff}"/>' if ej or scn.cutoff != "cg" else ""
     body = "\n      ".join(sets)
@@ -80,9 +79,9 @@ def write_scenarios(scenarios, folder=SCRIPTS_DIR / "seed") -> list[Path]:
     folder.mkdir(parents=True, exist_ok=True)
     written = []
     for scn in scenarios:
-        init = AIRCRAFT_DIR / scn.aircraft / f"{init_name(scn)}.xml"
-        if not init.exists() or init.read_text() != init_xml(scn):
-            init.write_text(init_xml(scn))
+        init, text = AIRCRAFT_DIR / scn.aircraft / f"{init_name(scn)}.xml", init_xml(scn)
+        if not init.exists() or init.read_text() != text:
+            init.write_text(text)
         path = folder / f"{scn.name}.xml"
         path.write_text(script_xml(scn, _describe(scn)))
         written.append(path)
