@@ -40,7 +40,6 @@ class Evaluation:
     value: float
     safe: bool
     criterion: str  # "" when safe, else why not
-    detail: dict = field(default_factory=dict)
 
 
 @dataclass
@@ -54,7 +53,7 @@ class Boundary:
 
 
 def rounds_needed(lo: float, hi: float, tol: float) -> int:
-    return 2 + max(0, math.ceil(math.log2(abs(hi - lo) / tol))) if tol > 0 else 0
+    return 2 + max(0, math.ceil(math.log2(abs(hi - lo) / tol)))
 
 
 def search(keys, safe_end: float, unsafe_end: float, tol: float, evaluate_many) -> list[Boundary]:

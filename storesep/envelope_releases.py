@@ -63,8 +63,9 @@ def run_envelope(base: dict, parameter: str, machs, altitudes_ft, lo: float, hi:
     if find not in (None, "highest", "lowest"):
         raise InputError("--find", f"'{find}', expected 'highest' or 'lowest'")
     lo, hi = sorted((lo, hi))
-    side = PARAMETERS[parameter][1] if find is None else ("low" if find == "highest" else "high")
-    safe_end, unsafe_end = (lo, hi) if side == "low" else (hi, lo)
+    # The safe end is low when the highest safe value is sought.
+    find = find or ("highest" if PARAMETERS[parameter][1] == "low" else "lowest")
+    safe_end, unsafe_end = (lo, hi) if find == "highest" else (hi, lo)
     out = output_folder(out_dir)
     nominal_lbf = Nominal.read().ejector_lbf if parameter == "ejector_ratio" else {}
     keys = [(float(m), float(a)) for a in altitudes_ft for m in machs]
@@ -79,20 +80,19 @@ def run_envelope(base: dict, parameter: str, machs, altitudes_ft, lo: float, hi:
                    dynamic_ncols=True)
 
     def evaluate_many(pairs):
-        jobs = [((i, k, v), case_for(base, parameter, k[0], k[1], v, nominal_lbf)) for i, (k, v) in enumerate(pairs)]
+        jobs = [(i, case_for(base, parameter, k[0], k[1], v, nominal_lbf)) for i, (k, v) in enumerate(pairs)]
         got = {}
         with stream(_evaluate, jobs, workers, executor) as rows:
-            for (i, k, v), row in rows:
-                got[i] = (k, v, row)
+            for i, row in rows:
+                got[i] = row
                 if bar is not None:
                     bar.update(1)
         res = []
-        for i in range(len(pairs)):
-            k, v, row = got[i]
+        for i, (k, v) in enumerate(pairs):
+            row = got[i]
             flown.append({"mach": k[0], "altitude_ft": k[1], "parameter": parameter, "value": v,
                           **{c: row.get(c) for c in EVALUATION_COLUMNS[4:]}})
-            res.append(Evaluation(v, row["verdict"] == "safe", _criterion(row),
-                                  {"min_miss_distance_ft": row.get("min_miss_distance_ft")}))
+            res.append(Evaluation(v, row["verdict"] == "safe", _criterion(row)))
         return res
 
     try:
@@ -113,7 +113,7 @@ def run_envelope(base: dict, parameter: str, machs, altitudes_ft, lo: float, hi:
     (out / "envelope.json").write_text(json.dumps({
         "storesep_version": __version__, "parameter": parameter, "unit": PARAMETERS[parameter][2],
         "maneuver": PARAMETERS[parameter][0] or base.get("maneuver", "level"),
-        "find": "highest safe" if side == "low" else "lowest safe", "range": [lo, hi], "tolerance": tol,
+        "find": f"{find} safe", "range": [lo, hi], "tolerance": tol,
         "base_case": base,
         "conditions": rows}, indent=2, default=str))
     if figures:
@@ -121,5 +121,5 @@ def run_envelope(base: dict, parameter: str, machs, altitudes_ft, lo: float, hi:
         from .plots.release_envelope import cleared_envelope_figure
 
         plt.close(cleared_envelope_figure(rows, parameter, PARAMETERS[parameter][2], (lo, hi),
-                                          out / "cleared_envelope.png", find="highest" if side == "low" else "lowest"))
+                                          out / "cleared_envelope.png", find=find))
     return rows
