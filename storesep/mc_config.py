@@ -88,10 +88,6 @@ class Dispersion:
             return rng.triangular(p["low"], p["mode"], p["high"], n)
         return np.full(n, p["value"])
 
-    def is_zero(self) -> bool:
-        vals = [v for k, v in self.params.items()]
-        return all(v == 0.0 for v in vals)
-
 
 @dataclass(frozen=True)
 class MonteCarloConfig:

@@ -145,9 +145,9 @@ def run_one(job) -> dict:
     return row
 
 
-def build_jobs(cfg: MonteCarloConfig, nominal: Nominal | None = None) -> list:
-    """Every run's (run, Scenario, inputs), sampled up front."""
-    nominal = nominal or Nominal.read()
+def build_jobs(cfg: MonteCarloConfig, nominal: Nominal) -> list:
+    """Every run's (run, Scenario, inputs), sampled up front; a run whose sample cannot be flown
+    (an InputError) carries that error in place of its Scenario."""
     base = base_scenario(cfg)
     samples = cfg.samples()
     jobs = []
@@ -158,7 +158,7 @@ def build_jobs(cfg: MonteCarloConfig, nominal: Nominal | None = None) -> list:
         except InputError as exc:
             if "is dispersed but needs" in exc.problem:
                 raise  # a configuration error, not a property of one run
-            jobs.append((i, None, {k: None for k in INPUTS} | {"_error": str(exc)}))
+            jobs.append((i, exc, {k: None for k in INPUTS}))
             continue
         jobs.append((i, scn.with_(name=f"run{i:05d}"), flown))
     return jobs
@@ -192,6 +192,7 @@ def _guard(out: Path, cfg: MonteCarloConfig, nominal: Nominal) -> None:
 def run_montecarlo(cfg: MonteCarloConfig, out_dir, workers: int = 1, figures: bool = True,
                    progress: bool = True, executor=None) -> dict:
     """Run (or finish) a Monte Carlo into ``out_dir``; returns the summary."""
+    from .release import failure_fields
     from .runner import stream
 
     out = output_folder(out_dir)
@@ -219,10 +220,9 @@ def run_montecarlo(cfg: MonteCarloConfig, out_dir, workers: int = 1, figures: bo
             bar.update(1)
 
     try:
-        for run, scn, flown in [j for j in pending if j[1] is None]:
-            finish({"run": run, **{k: v for k, v in flown.items() if k != "_error"}, "verdict": "failed",
-                    "reason": flown["_error"]})
-        flyable = [j for j in pending if j[1] is not None]
+        for run, exc, flown in [j for j in pending if isinstance(j[1], InputError)]:
+            finish({"run": run, **flown, **failure_fields(exc)})
+        flyable = [j for j in pending if not isinstance(j[1], InputError)]
         if flyable:
             with stream(run_one, flyable, workers, executor) as rows:
                 for row in rows:
