@@ -13,6 +13,8 @@ The workers need storesep importable (the same installation as the client's) and
 
 from __future__ import annotations
 
+from contextlib import contextmanager
+
 from .errors import InputError
 
 _PRELOADED = False
@@ -65,3 +67,15 @@ def dask_executor(address, timeout_s: float = 20.0) -> DaskExecutor:
     except (OSError, TimeoutError, ValueError) as exc:
         raise InputError("--scheduler", f"cannot connect to the Dask scheduler '{address}' ({exc})") from None
     return DaskExecutor(client)
+
+
+@contextmanager
+def open_executor(address):
+    """The executor of a command's ``--scheduler`` (None without one: local workers), closed
+    when the command is done with it."""
+    executor = dask_executor(address) if address else None
+    try:
+        yield executor
+    finally:
+        if executor is not None:
+            executor.close()

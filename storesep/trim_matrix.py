@@ -19,7 +19,7 @@ import jsbsim
 from .errors import InputError
 from .fdm import Props, new_fdm
 from .paths import AIRCRAFT_DIR
-from .trim import TrimCondition, TrimResult, open_loop_drift, trim_aircraft
+from .trim import TrimCondition, open_loop_drift, trim_aircraft
 
 SEED_MACH = (0.8, 0.9)
 SEED_ALT_FT = (10000.0, 20000.0)

@@ -41,6 +41,7 @@ def register(sub) -> None:
 def run(args) -> int:
     from ..cases import DEFAULTS
     from ..envelope import PARAMETERS
+    from ..distributed import open_executor
     from ..envelope_releases import run_envelope
     from ..errors import InputError
     from ..scenario import MANEUVERS
@@ -59,19 +60,11 @@ def run(args) -> int:
     for k in ("gamma_deg", "nz", "phi_deg"):
         if getattr(args, k) is not None:
             base[k] = getattr(args, k)
-    executor = None
-    if args.scheduler:
-        from ..distributed import dask_executor
-
-        executor = dask_executor(args.scheduler)
-    try:
+    with open_executor(args.scheduler) as executor:
         rows = run_envelope(base, args.parameter, args.mach, args.altitude_ft, lo, hi,
                             args.tol if args.tol is not None else tol, args.output,
                             workers=args.workers, figures=not args.no_figures, executor=executor,
                             find=args.find)
-    finally:
-        if executor is not None:
-            executor.close()
     for r in rows:
         v = r["cleared_value"]
         where = f"M{r['mach']:g} {r['altitude_ft'] / 1000:g} kft"

@@ -25,21 +25,14 @@ def register(sub) -> None:
 def run(args) -> int:
     from ..errors import InputError
     from ..mc_config import read_config
+    from ..distributed import open_executor
     from ..montecarlo import run_montecarlo
 
     if args.workers < 1:
         raise InputError("--workers", f"must be at least 1, got {args.workers}")
     cfg = read_config(args.config, n=args.n, seed=args.seed)
-    executor = None
-    if args.scheduler:
-        from ..distributed import dask_executor
-
-        executor = dask_executor(args.scheduler)
-    try:
+    with open_executor(args.scheduler) as executor:
         s = run_montecarlo(cfg, args.output, workers=args.workers, figures=not args.no_figures, executor=executor)
-    finally:
-        if executor is not None:
-            executor.close()
     pc, pu, m = s["probability_of_contact"], s["probability_of_unsafe"], s["min_miss_distance_ft"]
 
     def pct(d):

@@ -23,21 +23,14 @@ def run(args) -> int:
     from ..cases import read_matrix, seed_cases
     from ..errors import InputError
     from ..report import write_report
+    from ..distributed import open_executor
     from ..sweep import run_sweep
 
     if args.workers < 1:
         raise InputError("--workers", f"must be at least 1, got {args.workers}")
     cases = seed_cases() if args.matrix == "seed" else read_matrix(args.matrix)
-    executor = None
-    if args.scheduler:
-        from ..distributed import dask_executor
-
-        executor = dask_executor(args.scheduler)
-    try:
+    with open_executor(args.scheduler) as executor:
         rows = run_sweep(cases, args.output, workers=args.workers, figures=not args.no_figures, executor=executor)
-    finally:
-        if executor is not None:
-            executor.close()
     index = write_report(rows, args.output, figures=not args.no_figures)
     n = {v: sum(r["verdict"] == v for r in rows) for v in ("safe", "unsafe", "failed")}
     print(f"{len(rows)} cases: {n['safe']} safe, {n['unsafe']} unsafe, {n['failed']} failed")

@@ -8,7 +8,7 @@ one more named function, so that the XML reads like the equations.
 from __future__ import annotations
 
 from . import sources
-from .xmltext import comment, function, indent, op, prop, table_1d, table_2d, table_3d, val
+from .xmltext import comment, function, op, prop, table_1d, table_2d, table_3d, val
 
 ALPHA = "aero/alpha-deg"
 BETA = "aero/beta-deg"

@@ -24,7 +24,7 @@ import numpy as np
 
 from ..errors import InputError
 from . import isolated
-from .format import COEFFICIENTS, DIMENSIONS, load_database, write_database
+from .format import COEFFICIENTS, load_database, write_database
 
 
 def isolated_level(db, coef: str) -> np.ndarray:
