@@ -120,7 +120,7 @@ def read_initialize(aircraft: str, name: str, src) -> dict:
         raise InputError(src, f"<use initialize='{name}'>: no file {path}")
     root = _parse_xml(path)
     out = {
-        "mach": _unit_value(path, root, "mach", {"": 1.0}) if root.find("mach") is not None else None,
+        "mach": _unit_value(path, root, "mach", {"": 1.0}),
         "vt_fps": _unit_value(path, root, "vt", {"FT/SEC": 1.0, "KTS": _FPS_PER_KT}),
         "alt_ft": _unit_value(path, root, "altitude", {"FT": 1.0, "M": _FT_PER_M}),
         "gamma_deg": _unit_value(path, root, "gamma", {"DEG": 1.0}),
@@ -198,7 +198,7 @@ def read_scenario(path) -> Scenario:
             load_geometry(geometry).station(station)
         except InputError as exc:
             raise InputError(path, f"<store station='{station}'>: {exc.problem} in {geometry}") from None
-    release = _float(path, ss.find("release"), "time_s", 0.0, nonneg=True) if ss.find("release") is not None else 0.0
+    release = _float(path, ss.find("release"), "time_s", 0.0, nonneg=True)
     run_time = end - start - release
     if not run_time > 0:
         raise InputError(path, f"<run end='{end:g}'>: the run must end after the release at {start + release:g} s "
@@ -221,8 +221,7 @@ def read_scenario(path) -> Scenario:
     if coupling not in COUPLINGS:
         raise InputError(path, f"<options coupling='{coupling}'>: expected one of {', '.join(COUPLINGS)}")
     crit = ss.find("criteria")
-    sep = _float(path, crit, "separation_distance_ft", SEPARATION_DISTANCE_FT, positive=True) if crit is not None \
-        else SEPARATION_DISTANCE_FT
+    sep = _float(path, crit, "separation_distance_ft", SEPARATION_DISTANCE_FT, positive=True)
     return Scenario(name=root.get("name", path.stem), source=str(path), aircraft=aircraft, trim=cond,
                     maneuver=maneuver, store_model=store_model, station=station, release_time_s=release,
                     run_time_s=run_time, dt_s=dt, ejector_force_lbf=forces, cutoff=cutoff,
