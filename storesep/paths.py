@@ -7,6 +7,8 @@ PROJECT_ROOT = Path(__file__).resolve().parent.parent
 AIRCRAFT_DIR = PROJECT_ROOT / "aircraft"
 SCRIPTS_DIR = PROJECT_ROOT / "scripts"
 DATA_DIR = PROJECT_ROOT / "data"
+# A flat, non-rotating earth with g = 32.174 ft/s^2 (the published F-16 trims assume it).
+FLAT_EARTH_XML = AIRCRAFT_DIR / "f16_lofi" / "flat_earth.xml"
 
 
 def shared_dir() -> Path:

@@ -163,7 +163,7 @@ class TrimResult:
 
 
 @contextlib.contextmanager
-def _quiet_stdout():
+def quiet_stdout():
     """JSBSim's trim prints to the C stdout whatever the debug level: keep it out of --json."""
     sys.stdout.flush()
     saved = os.dup(1)
@@ -271,19 +271,25 @@ class _Model:
                          float(np.clip(pitch, -1, 1)), float(np.clip(roll, -1, 1)), float(np.clip(yaw, -1, 1))])
 
 
+def run_simple_trim(fdm, kind: str) -> str | None:
+    """JSBSim's own trim in the mode of the condition ``kind`` on the FDM's initial condition
+    (set and run_ic'd by the caller); None, or why JSBSim gave up. JSBSim prints to the C stdout:
+    callers that need it clean wrap this in ``quiet_stdout``."""
+    try:
+        fdm["simulation/do_simple_trim"] = JSBSIM_MODE[kind]
+    except Exception as exc:  # JSBSim raises TrimFailureError (and others) when it gives up
+        return f"{type(exc).__name__}: {exc}"
+    return None
+
+
 def _jsbsim_trim(model: _Model, cond: TrimCondition) -> tuple[bool, str]:
     p = model.props
     model.set_condition()
     if cond.kind == "pullup":
         p["ic/targetNlf"] = cond.nz
-    fdm = model.fdm
-    fdm.run_ic()
-    try:
-        with _quiet_stdout():
-            fdm["simulation/do_simple_trim"] = JSBSIM_MODE[cond.kind]
-    except Exception as exc:  # JSBSim raises TrimFailureError (and others) when it gives up
-        return False, f"JSBSim trim failed ({type(exc).__name__}: {exc})"
-    return True, ""
+    model.fdm.run_ic()
+    err = run_simple_trim(model.fdm, cond.kind)
+    return (False, f"JSBSim trim failed ({err})") if err else (True, "")
 
 
 def _max_thrust_lbf(model: _Model) -> float:
@@ -338,7 +344,7 @@ def _solve(model: _Model, x0: np.ndarray, fixed_throttle: float | None):
     return x, acc
 
 
-def _starts(model: _Model, after_jsbsim: np.ndarray | None) -> list[np.ndarray]:
+def _starts(after_jsbsim: np.ndarray | None) -> list[np.ndarray]:
     s = [] if after_jsbsim is None else [after_jsbsim]
     s += [np.array([a, 0.0, 0.5, 0.0, 0.0, 0.0]) for a in (3.0, 10.0, 25.0)]
     return s
@@ -355,7 +361,7 @@ def trim_aircraft(fdm_or_model, condition: TrimCondition, *, root=PROJECT_ROOT, 
     """Trim ``condition``; leave the FDM in the resulting state (see the module docstring)."""
     condition.validate()
     fdm = new_fdm(fdm_or_model, root=root, planet=planet) if isinstance(fdm_or_model, str) else fdm_or_model
-    with _quiet_stdout():  # JSBSim's IC and trim write to the C stdout: keep it clean for --json
+    with quiet_stdout():  # JSBSim's IC and trim write to the C stdout: keep it clean for --json
         return _trim(fdm, condition)
 
 
@@ -366,7 +372,7 @@ def _trim(fdm, condition: TrimCondition) -> TrimResult:
         set_xcg_cbar(props, condition.xcg_cbar)
     model = _Model(fdm, condition)
     kind = condition.kind
-    if kind == "climb" and condition.gamma_deg > 0.0:
+    if kind == "climb":
         # Necessary condition of a steady climb, whatever the drag: T_max >= W sin(gamma).
         t_max, weight = _max_thrust_lbf(model), props["inertia/weight-lbs"]
         need = weight * math.sin(condition.gamma_deg * RAD_PER_DEG)
@@ -385,10 +391,11 @@ def _trim(fdm, condition: TrimCondition) -> TrimResult:
         reason = ("JSBSim trim left residuals above the limits" if held else
                   "JSBSim trim balanced the side force by banking (its full mode frees phi)")
     else:
-        after = model.current_unknowns() if np.isfinite(model.current_unknowns()).all() else None
+        after = model.current_unknowns()
+        after = after if np.isfinite(after).all() else None
 
     best = None
-    starts = _starts(model, after)
+    starts = _starts(after)
     tried_asymmetric = False
     while starts:
         x0 = starts.pop(0)
@@ -405,7 +412,7 @@ def _trim(fdm, condition: TrimCondition) -> TrimResult:
     _, x, acc = best
     thrust_limited = x[2] > 1.0 - 1e-6 and acc[0] < -LINEAR_LIMIT_FT_S2
     if thrust_limited and kind in ("pullup", "turn"):
-        for x0 in [x] + _starts(model, None) + _asymmetric_starts(x):
+        for x0 in [x] + _starts(None) + _asymmetric_starts(x):
             xi, acci = _solve(model, x0, 1.0)
             if _residuals_ok(acci, free_udot=True):
                 why = (f"not sustainable: full throttle leaves u-dot = {acci[0]:.3f} ft/s^2; "
@@ -416,7 +423,7 @@ def _trim(fdm, condition: TrimCondition) -> TrimResult:
     names = ("u-dot", "v-dot", "w-dot", "p-dot", "q-dot", "r-dot")
     left = [f"{names[i]} = {acc[i]:.3g} {'ft/s^2' if i < 3 else 'rad/s^2'}"
             for i in range(6) if not abs(acc[i]) < LIMITS[i]]
-    why = ["no trim: the best state found leaves " + ", ".join(left) + " (limits 0.01 ft/s^2, 0.001 rad/s^2)"]
+    why = ["no trim: the best state found leaves " + ", ".join(left) + " (limits {LINEAR_LIMIT_FT_S2:g} ft/s^2, {ANGULAR_LIMIT_RAD_S2:g} rad/s^2)"]
     if thrust_limited:
         why.append("needs more thrust than the engine gives at full throttle" +
                    ("" if kind in ("pullup", "turn") else " (a straight climb has no instantaneous state here)"))
@@ -465,8 +472,9 @@ def _read_result(model: _Model, status: str, reason: str, solver: str) -> TrimRe
     lef = p["fcs/lef-pos-deg"] if p.has("fcs/lef-pos-deg") else None
     thrust = p["storesep/f16/engine/thrust-lbf"] if p.has("storesep/f16/engine/thrust-lbf") else p["forces/fbx-prop-lbs"]
     xcg = None
-    if p.has("storesep/f16/xcg-ref-cbar"):
-        from .f16model.cg import xcg_cbar
+    from .f16model.cg import XCG_REF, xcg_cbar
+
+    if p.has(XCG_REF):
         xcg = round(xcg_cbar(p), 12)
     aileron = p["fcs/aileron-pos-deg"] if p.has("fcs/aileron-pos-deg") else p["fcs/left-aileron-pos-deg"]
     return TrimResult(

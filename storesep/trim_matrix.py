@@ -11,7 +11,6 @@ from __future__ import annotations
 import csv
 import hashlib
 import time
-from dataclasses import replace
 from pathlib import Path
 
 import jsbsim
@@ -107,7 +106,7 @@ def peer_trim(c: TrimCondition) -> dict:
 
     No fallback solver: the point is what JSBSim's trim does with that model.
     """
-    from .trim import JSBSIM_MODE, _quiet_stdout
+    from .trim import quiet_stdout, run_simple_trim
     fdm = new_fdm("f16", root=jsbsim_root())
     p = Props(fdm)
     fdm["ic/h-sl-ft"] = c.alt_ft
@@ -117,12 +116,8 @@ def peer_trim(c: TrimCondition) -> dict:
     if c.nz is not None:
         fdm["ic/targetNlf"] = c.nz
     fdm.run_ic()
-    status = "trimmed"
-    try:
-        with _quiet_stdout():
-            fdm["simulation/do_simple_trim"] = JSBSIM_MODE[c.kind]
-    except Exception:
-        status = "failed"
+    with quiet_stdout():
+        status = "failed" if run_simple_trim(fdm, c.kind) else "trimmed"
     out = {"name": c.name, "peer_status": status}
     if status == "trimmed":
         out.update({"peer_alpha_deg": p["aero/alpha-deg"], "peer_elevator_deg": p["fcs/elevator-pos-deg"],
@@ -149,5 +144,4 @@ def peer_table_markdown(ours: list[dict], peers: list[dict]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def with_xcg(conds: list[TrimCondition], xcg_cbar: float | None) -> list[TrimCondition]:
-    return [replace(c, xcg_cbar=xcg_cbar) for c in conds]
+

@@ -163,11 +163,11 @@ def test_angular_accelerations_follow_sl_moment_equations(model):
     rates equal Stevens & Lewis's moment equations (App. A, subroutine F: XPQ, XQR, ZPQ, YPR,
     GAM with Jx 9496, Jy 55814, Jz 63100, Jxz 982; no engine momentum), on the non-rotating
     flat earth."""
-    from storesep.paths import AIRCRAFT_DIR
+    from storesep.paths import FLAT_EARTH_XML
     jx, jy, jz, jxz = 9496.0, 55814.0, 63100.0, 982.0
     xpq, xqr = jxz * (jx - jy + jz), jz * (jz - jy) + jxz ** 2
     zpq, ypr, gam = (jx - jy) * jx + jxz ** 2, jz - jx, jx * jz - jxz ** 2
-    fdm = new_fdm(model, planet=AIRCRAFT_DIR / "f16_lofi" / "flat_earth.xml")
+    fdm = new_fdm(model, planet=FLAT_EARTH_XML)
     p = Props(fdm)
     rng = np.random.default_rng(5)
     for _ in range(20):

@@ -13,12 +13,12 @@ import csv
 
 import pytest
 
-from storesep.paths import AIRCRAFT_DIR, shared_data
+from storesep.paths import FLAT_EARTH_XML, shared_data
 from storesep.trim import TrimCondition, trim_aircraft
 
 import sl_trim_numpy
 
-FLAT = AIRCRAFT_DIR / "f16_lofi" / "flat_earth.xml"
+FLAT = FLAT_EARTH_XML
 
 # Table 3.6-2's 130 ft/s elevator (20.1 deg) is not what the S&L equations give: an exact solve
 # of them in the textbook's own environment (tests/sl_trim_numpy.py) gives alpha 45.5972 deg,

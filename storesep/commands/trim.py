@@ -44,8 +44,8 @@ def register(subparsers) -> None:
 def _planet(args):
     if not args.flat_earth:
         return None
-    from ..paths import AIRCRAFT_DIR
-    return AIRCRAFT_DIR / "f16_lofi" / "flat_earth.xml"
+    from ..paths import FLAT_EARTH_XML
+    return FLAT_EARTH_XML
 
 
 def _fmt(v) -> str:

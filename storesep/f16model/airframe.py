@@ -12,6 +12,7 @@ Sources
 
 from __future__ import annotations
 
+from ..units import IN_PER_FT
 from . import sources
 from .xmltext import comment, indent, table_2d
 
@@ -31,7 +32,7 @@ LEF_MIN_DEG, LEF_MAX_DEG = 0.0, 25.0
 
 def x_in(cbar_fraction: float) -> str:
     """Structural x (in, aft) of a point at a fraction of the MAC: the origin is the MAC's leading edge."""
-    return f"{cbar_fraction * CBAR_FT * 12.0:.6g}"
+    return f"{cbar_fraction * CBAR_FT * IN_PER_FT:.6g}"
 
 
 def header(name: str, description: str, sources_text: str) -> str:

@@ -21,7 +21,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from ..paths import AIRCRAFT_DIR
+from ..paths import AIRCRAFT_DIR, FLAT_EARTH_XML
 from . import airframe, hifi, lofi
 from .xmltext import indent
 
@@ -83,7 +83,7 @@ def _axes() -> str:
     <description>{desc}</description>
     <product>
       <property>aero/qbar-psf</property>
-      <property>metrics/Sw-sqft</property>{ref.replace(chr(10) + '      ', chr(10) + '      ')}
+      <property>metrics/Sw-sqft</property>{ref}
       <property>aero/f16/{coef}</property>
     </product>
   </function>
@@ -129,7 +129,7 @@ def model_files(aircraft_dir: Path = AIRCRAFT_DIR) -> dict[Path, str]:
         files[d / "Systems" / "engine.xml"] = airframe.engine_system()
         files[d / "Engines" / "throttle_channel.xml"] = airframe.ENGINE_FILE
         files[d / "Engines" / "direct.xml"] = airframe.THRUSTER_FILE
-    files[aircraft_dir / "f16_lofi" / "flat_earth.xml"] = airframe.FLAT_EARTH
+    files[aircraft_dir / FLAT_EARTH_XML.relative_to(AIRCRAFT_DIR)] = airframe.FLAT_EARTH
     return files
 
 

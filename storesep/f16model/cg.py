@@ -13,13 +13,14 @@ from __future__ import annotations
 
 from ..errors import InputError
 from ..fdm import Props
+from ..units import IN_PER_FT
 
 XCG_REF = "storesep/f16/xcg-ref-cbar"
 
 
 def xcg_cbar(props: Props) -> float:
     """The CG the aerodynamics see, fraction of cbar aft of the MAC's leading edge."""
-    return props[XCG_REF] - (props["metrics/aero-rp-x-in"] - props["inertia/cg-x-in"]) / (12.0 * props["metrics/cbarw-ft"])
+    return props[XCG_REF] - (props["metrics/aero-rp-x-in"] - props["inertia/cg-x-in"]) / (IN_PER_FT * props["metrics/cbarw-ft"])
 
 
 def set_xcg_cbar(props: Props, xcg: float) -> None:
@@ -31,5 +32,5 @@ def set_xcg_cbar(props: Props, xcg: float) -> None:
     if props["inertia/cg-x-in"] == 0.0 and props["metrics/aero-rp-x-in"] != 0.0:
         # A freshly loaded model has not run its mass balance yet (the CG reads 0).
         props.fdm.run_ic()
-    cbar_in = 12.0 * props["metrics/cbarw-ft"]
+    cbar_in = IN_PER_FT * props["metrics/cbarw-ft"]
     props["metrics/aero-rp-x-in"] = props["inertia/cg-x-in"] + (props[XCG_REF] - xcg) * cbar_in

@@ -11,10 +11,6 @@ def _f(v):
     return float("nan") if v in (None, "") else float(v)
 
 
-PEER_KEYS = {"alpha_deg": "peer_alpha_deg", "elevator_deg": "peer_elevator_deg", "throttle": "peer_throttle",
-             "theta_deg": "peer_theta_deg"}
-
-
 def matrix_figure(rows: list[dict], path=None, title: str = "trim matrix", peers: list[dict] | None = None):
     """Alpha, elevator, throttle and theta per condition; marker shape is the status.
 
@@ -30,7 +26,7 @@ def matrix_figure(rows: list[dict], path=None, title: str = "trim matrix", peers
             if xs:
                 ax.plot(xs, ys, mark, ms=5, label=status, mfc="none" if status != "trimmed" else None)
         if peers:
-            ax.plot(x, [_f(q.get(PEER_KEYS[key])) for q in peers], "+", color="0.5", ms=6,
+            ax.plot(x, [_f(q.get("peer_" + key)) for q in peers], "+", color="0.5", ms=6,
                     label="JSBSim's shipped f16 (JSBSim trim; throttle-pos-norm up to 2 with afterburner)")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
