@@ -440,12 +440,10 @@ def _trim(fdm, condition: TrimCondition) -> TrimResult:
     return _result(model, "failed", "; ".join(why), "least_squares")
 
 
-def _load_factor(props: Props, fdm) -> float:
+def _load_factor(props: Props) -> float:
     """Non-gravitational force normal to the flight path, up, over the weight (wind axes)."""
-    f_b = np.array([props["forces/fbx-aero-lbs"] + props["forces/fbx-external-lbs"] + props["forces/fbx-prop-lbs"],
-                    props["forces/fby-aero-lbs"] + props["forces/fby-external-lbs"] + props["forces/fby-prop-lbs"],
-                    props["forces/fbz-aero-lbs"] + props["forces/fbz-external-lbs"] + props["forces/fbz-prop-lbs"]])
-    f_w = np.asarray(fdm.get_auxiliary().get_Tb2w()) @ f_b
+    f_b = np.array([props[f"forces/fb{a}-total-lbs"] for a in "xyz"])  # aero, propulsion, gear, external
+    f_w = np.asarray(props.fdm.get_auxiliary().get_Tb2w()) @ f_b
     weight = props["inertia/mass-slugs"] * props["accelerations/gravity-ft_sec2"]
     return float(-f_w[2] / weight)
 
@@ -484,7 +482,7 @@ def _read_result(model: _Model, status: str, reason: str, solver: str) -> TrimRe
         alpha_deg=p["aero/alpha-deg"], beta_deg=p["aero/beta-deg"], theta_deg=p["attitude/theta-deg"],
         phi_deg=p["attitude/phi-deg"], elevator_deg=p["fcs/elevator-pos-deg"], aileron_deg=aileron,
         rudder_deg=p["fcs/rudder-pos-deg"], lef_deg=lef, throttle=p["fcs/throttle-pos-norm"], thrust_lbf=thrust,
-        nz=_load_factor(p, fdm), p_rad_s=p["velocities/p-rad_sec"], q_rad_s=p["velocities/q-rad_sec"],
+        nz=_load_factor(p), p_rad_s=p["velocities/p-rad_sec"], q_rad_s=p["velocities/q-rad_sec"],
         r_rad_s=p["velocities/r-rad_sec"], udot_ft_s2=acc[0], vdot_ft_s2=acc[1], wdot_ft_s2=acc[2],
         pdot_rad_s2=acc[3], qdot_rad_s2=acc[4], rdot_rad_s2=acc[5],
         nz_target=c.nz, phi_target_deg=c.phi_deg if c.kind == "turn" else None, gamma_target_deg=c.gamma_deg,
