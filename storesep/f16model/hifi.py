@@ -138,10 +138,11 @@ def aerodynamics() -> str:
                          _damping(B2V, P, "aero/f16/CYp", "aero/f16/dCYp-lef"))))
 
     # ---------------------------------------------------------------- n and l
-    for axis, up, letter, pre in (("n", "N", "Cn", "CN"), ("l", "L", "Cl", "CL")):
-        files = {"basic": f"{pre}0120_ALPHA1_BETA1_DH2_{'5' if up == 'N' else '6'}01.csv"}
-        num = "5" if up == "N" else "6"
-        files.update({
+    for letter, pre, num, moment, sign, extra in (
+            ("Cn", "CN", "5", "Yawing", "nose right", "; JSBSim adds -CY (xcg_ref - xcg) cbar/b through AERORP - CG."),
+            ("Cl", "CL", "6", "Rolling", "right wing down", "")):
+        files = {
+            "basic": f"{pre}0120_ALPHA1_BETA1_DH2_{num}01.csv",
             "lef": f"{pre}0820_ALPHA2_BETA1_{num}02.csv",
             "r30": f"{pre}0720_ALPHA1_BETA1_{num}03.csv",
             "a20": f"{pre}0620_ALPHA1_BETA1_{num}04.csv",
@@ -151,14 +152,11 @@ def aerodynamics() -> str:
             "p": f"{pre}1220_ALPHA1_{num}08.csv",
             "dp_lef": f"{pre}1520_ALPHA2_{num}09.csv",
             "dbeta": f"{pre}9999_ALPHA1_brett.csv",
-        })
-        moment = "Yawing" if up == "N" else "Rolling"
-        sign = "nose right" if up == "N" else "right wing down"
+        }
         c = f"aero/f16/{letter}"
         F.append(_section(f"{letter} = {letter}(a,b,de) + d{letter}_lef d_lef + (d{letter}_a20 + d{letter}_a20_lef d_lef) dail "
                           f"+ d{letter}_r30 drud + b/(2V) [({letter}r + d{letter}r_lef d_lef) r + ({letter}p + d{letter}p_lef d_lef) p] "
-                          f"+ d{letter}beta(a) beta (beta in deg)"
-                          + ("; JSBSim adds -CY (xcg_ref - xcg) cbar/b through AERORP - CG." if up == "N" else "")))
+                          f"+ d{letter}beta(a) beta (beta in deg)" + extra))
         F.append(_tab(f"{c}-basic", files["basic"], f"{letter}(alpha, beta, elevator), dimensionless"))
         F.append(_tab(f"{c}-de0", files["basic"], f"{letter}(alpha, beta, elevator = 0), dimensionless", True))
         F.append(_tab(f"{c}-lef", files["lef"], f"{letter} with the leading-edge flap at 25 deg (total), dimensionless"))
