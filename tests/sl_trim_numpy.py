@@ -10,6 +10,7 @@ solve does not reproduce (Table 3.6-2, 130 ft/s).
 from __future__ import annotations
 
 import csv
+from functools import lru_cache
 
 import numpy as np
 from scipy.optimize import fsolve
@@ -17,6 +18,7 @@ from scipy.optimize import fsolve
 from storesep.paths import shared_data
 
 
+@lru_cache(maxsize=None)  # the solver's residual reads the tables on every call
 def _rows(name):
     with shared_data("f16", "stevens_lewis_lofi", name).open() as fh:
         return list(csv.reader(line for line in fh if not line.startswith("#")))

@@ -6,6 +6,7 @@ independently here, and its power lag follows PDOT (S&L App. A, shared/data/f16/
 
 import csv
 import math
+from functools import lru_cache
 
 import numpy as np
 import pytest
@@ -85,6 +86,7 @@ def test_lef_limits_per_seed_table_5_2():
         assert p["fcs/lef-pos-deg"] == expected
 
 
+@lru_cache(maxsize=None)  # _sl_thrust reads the three tables on each of its calls
 def _sl_table(name):
     with shared_data("f16", "stevens_lewis_lofi", name).open() as fh:
         rows = list(csv.reader(line for line in fh if not line.startswith("#")))

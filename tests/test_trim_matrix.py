@@ -15,6 +15,7 @@ import pytest
 from storesep.fdm import Props
 from storesep.trim import ANGULAR_LIMIT_RAD_S2, LINEAR_LIMIT_FT_S2, trim_aircraft
 from storesep.trim_matrix import seed_conditions
+from storesep.units import DEG_PER_RAD
 
 CONDS = seed_conditions()
 IDS = [c.name for c in CONDS]
@@ -55,7 +56,7 @@ def _fly(r, seconds=3.0):
         fdm.run()
         t = p["simulation/sim-time-sec"] - t0
         dg = max(dg, abs(p["flight-path/gamma-deg"] - g0))
-        dg_path = max(dg_path, abs(p["flight-path/gamma-deg"] - g0 - q0 * t * 57.29577951308232))
+        dg_path = max(dg_path, abs(p["flight-path/gamma-deg"] - g0 - q0 * t * DEG_PER_RAD))
         dphi = max(dphi, abs(p["attitude/phi-deg"] - phi0))
         da = max(da, abs(p["aero/alpha-deg"] - a0))
     return dg, dphi, da, dg_path
