@@ -10,13 +10,13 @@ gives body axes (x fwd, y right, z down) about the reference CG.
 from __future__ import annotations
 
 import math
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from .errors import InputError
+from .tomlio import read_toml
 from .frames import STRUCTURAL_TO_BODY
 from .paths import AIRCRAFT_DIR
 
@@ -41,6 +41,16 @@ class Panel:
         g = math.radians(self.dihedral_deg)
         ys = self.span_ft * math.cos(g)
         return (x + ys * math.tan(math.radians(self.le_sweep_deg)), y + ys, z + self.span_ft * math.sin(g))
+
+    def outline_ft(self, side: float = 1.0) -> np.ndarray:
+        """Closed planform outline (root LE, tip LE, tip TE, root TE, root LE), structural frame;
+        ``side`` -1 mirrors it to the left."""
+        x0, y0, z0 = self.root_le_ft
+        xt, yt, zt = self.tip_le_ft()
+        pts = np.array([[x0, y0, z0], [xt, yt, zt], [xt + self.tip_chord_ft, yt, zt], [x0 + self.root_chord_ft, y0, z0],
+                        [x0, y0, z0]])
+        pts[:, 1] *= side
+        return pts
 
     def area_ft2(self) -> float:
         return 0.5 * (self.root_chord_ft + self.tip_chord_ft) * self.span_ft
@@ -156,12 +166,7 @@ def _fuselage(fu, path: Path) -> Fuselage:
 def load_geometry(path=DEFAULT_GEOMETRY) -> CarrierGeometry:
     """Read a carrier geometry file; bad input raises InputError naming the field."""
     path = Path(path)
-    try:
-        doc = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError(path, "geometry file not found") from None
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
-        raise InputError(path, f"not valid TOML ({exc})") from None
+    doc = read_toml(path, "geometry")
     ref = _section(doc, "reference", path)
     w = _section(doc, "wing", path)
     ht = doc.get("horizontal_tail")

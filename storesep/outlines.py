@@ -18,12 +18,7 @@ def box_edges(box: Box) -> list[np.ndarray]:
 
 
 def _panel(geom: CarrierGeometry, panel: Panel, side: float) -> np.ndarray:
-    x0, y0, z0 = panel.root_le_ft
-    xt, yt, zt = panel.tip_le_ft()
-    pts = np.array([[x0, y0, z0], [xt, yt, zt], [xt + panel.tip_chord_ft, yt, zt], [x0 + panel.root_chord_ft, y0, z0],
-                    [x0, y0, z0]])
-    pts[:, 1] *= side
-    return np.array([geom.to_body_ft(p) for p in pts])
+    return np.array([geom.to_body_ft(p) for p in panel.outline_ft(side)])
 
 
 def aircraft_outline(geom: CarrierGeometry, offset_b_ft=np.zeros(3), boxes=()) -> list[np.ndarray]:

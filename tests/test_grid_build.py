@@ -20,15 +20,20 @@ from storesep.paths import AIRCRAFT_DIR, DATA_DIR
 SHIPPED = DATA_DIR / "grids" / "f16_sta7_generic"
 
 
-@pytest.fixture(scope="module")
-def store(tmp_path_factory):
-    root = tmp_path_factory.mktemp("root")
+def built_store(root, db, dt_s=None):
+    """A copy of the store model under ``root`` with ``db``'s tables built in; its FDM at Mach 0.9, 26,000 ft."""
     shutil.copytree(AIRCRAFT_DIR / "eglin_store", root / "aircraft" / "eglin_store")
-    db = load_database(SHIPPED)
     build(db, root / "aircraft" / "eglin_store" / "Systems" / "grid_aero.xml")
-    fdm = new_fdm("eglin_store", root=root, dt_s=1 / 120)
+    fdm = new_fdm("eglin_store", root=root, dt_s=dt_s)
     fdm["ic/h-sl-ft"] = 26000.0
     fdm["ic/mach"] = 0.9
+    return fdm, Props(fdm)
+
+
+@pytest.fixture(scope="module")
+def store(tmp_path_factory):
+    db = load_database(SHIPPED)
+    fdm, _ = built_store(tmp_path_factory.mktemp("root"), db, dt_s=1 / 120)
     grids = [db.breakpoints[d] for d in DIMENSIONS]
     interp = {c: RegularGridInterpolator(grids, db.values[c]) for c in COEFFICIENTS}
     return fdm, Props(fdm), db, interp
@@ -147,24 +152,16 @@ def test_theta_uses_this_steps_alpha_with_wind_and_rates(store):
 def test_build_rescales_to_the_store_reference(tmp_path):
     """A database on twice the store XML's reference area and 1.5 times its length gives the same forces:
     the tables hold CN x 2 ... CLM x 3 (a user's CFD may use its own S, L; the XML multiplies by its own)."""
-    import tomllib
+    import copy
 
     from storesep.grid.format import write_database
 
     db = load_database(SHIPPED)
-    meta = tomllib.loads((SHIPPED / "grid.toml").read_text())
+    meta = copy.deepcopy(db.meta)
     meta["reference"]["area_ft2"] *= 2.0
     meta["reference"]["length_ft"] *= 1.5
-    meta.pop("breakpoints")
-    meta.pop("units")
     other = load_database(write_database(tmp_path / "big_ref", meta, db.breakpoints, db.values))
-    root = tmp_path / "root"
-    shutil.copytree(AIRCRAFT_DIR / "eglin_store", root / "aircraft" / "eglin_store")
-    build(other, root / "aircraft" / "eglin_store" / "Systems" / "grid_aero.xml")
-    fdm = new_fdm("eglin_store", root=root)
-    p = Props(fdm)
-    fdm["ic/h-sl-ft"] = 26000.0
-    fdm["ic/mach"] = 0.9
+    fdm, p = built_store(tmp_path / "root", other)
     _set_point(fdm, p, np.array([0.85, 0.3, 0.2, 0.5, -3.0, 4.0]))
     q = np.array([0.85, 0.3, 0.2, 0.5, p["storesep/grid/theta-deg"], 4.0])
     grids = [db.breakpoints[d] for d in DIMENSIONS]
@@ -184,17 +181,8 @@ def test_single_mach_database_in_jsbsim(tmp_path):
     db = load_database(SHIPPED)
     bps = dict(db.breakpoints, mach=np.array([0.9]))
     values = {c: db.values[c][1:2] for c in COEFFICIENTS}
-    import tomllib
-
-    meta = tomllib.loads((SHIPPED / "grid.toml").read_text())
-    one = load_database(write_database(tmp_path / "one", meta, bps, values))
-    root = tmp_path / "root"
-    shutil.copytree(AIRCRAFT_DIR / "eglin_store", root / "aircraft" / "eglin_store")
-    build(one, root / "aircraft" / "eglin_store" / "Systems" / "grid_aero.xml")
-    fdm = new_fdm("eglin_store", root=root)
-    p = Props(fdm)
-    fdm["ic/h-sl-ft"] = 26000.0
-    fdm["ic/mach"] = 0.9
+    one = load_database(write_database(tmp_path / "one", db.meta, bps, values))
+    fdm, p = built_store(tmp_path / "root", one)
     _set_point(fdm, p, np.array([0.7, 0.3, -0.6, 1.5, -4.0, 3.0]))
     q = np.array([0.9, 0.3, -0.6, 1.5, p["storesep/grid/theta-deg"], 3.0])
     ref = RegularGridInterpolator([db.breakpoints[d] for d in DIMENSIONS], db.values["CLM"])(q)[0]

@@ -120,9 +120,7 @@ def test_isolated_data_yaw_plane_mirrors_pitch_plane():
 
 def _model_slopes(mach):
     loads = StoreLoads()
-    r = math.radians(10.0)
-    up, dn = loads.uniform(5.0, 0.0, mach), loads.uniform(-5.0, 0.0, mach)
-    return (up["CN"] - dn["CN"]) / r, (up["CLM"] - dn["CLM"]) / r, loads.uniform(0.0, 0.0, mach)["CAT"]
+    return loads.slope_per_rad("CN", mach), loads.slope_per_rad("CLM", mach), loads.uniform(0.0, 0.0, mach)["CAT"]
 
 
 def _data(mach, col):

@@ -42,7 +42,7 @@ def far_store(tmp_path_factory):
     """A store whose grid is the far-field database (the aircraft left out), built by the same `grid build`."""
     tmp = tmp_path_factory.mktemp("far")
     bps, values, prov = generate(far_field=True)
-    folder = write_database(tmp / "f16_sta7_farfield", metadata("f16_sta7_farfield", "7", prov, True), bps, values)
+    folder = write_database(tmp / "f16_sta7_farfield", metadata("f16_sta7_farfield", prov), bps, values)
     root = tmp / "root"
     shutil.copytree(AIRCRAFT_DIR / "eglin_store", root / "aircraft" / "eglin_store")
     build(load_database(folder), root / "aircraft" / "eglin_store" / "Systems" / "grid_aero.xml")

@@ -55,7 +55,7 @@ def _edge_tol(breakpoints) -> float:
     return EDGE_TOLERANCE * (span if span > 0 else max(abs(float(breakpoints[0])), 1.0))
 ALPHA_PROPERTY = "storesep/grid/alpha-deg"
 BETA_PROPERTY = "storesep/grid/beta-deg"
-THETA_PROPERTY = "storesep/grid/theta-deg"
+THETA_PROPERTY = INPUT_PROPERTY["theta_deg"]
 NODE_DIMS = ("mach", "theta_deg", "aoa_deg")  # hat-weighted; x, y, z go into the 3-D tables
 
 
@@ -139,9 +139,7 @@ def _hat_table(prop: str, bps: np.ndarray, i: int) -> list[str]:
 
 def _table3d(db: GridDatabase, coef: str, node: tuple[int, int, int], scale: float = 1.0) -> list[str]:
     im, it, ia = node
-    cube = db.values[coef][im, :, :, :, it, ia]  # (x, y, z)
-    if scale != 1.0:
-        cube = cube * scale
+    cube = db.values[coef][im, :, :, :, it, ia] * scale  # (x, y, z); x 1.0 is exact
     bx, by, bz = (db.breakpoints[d] for d in ("x_ft", "y_ft", "z_ft"))
     out = ["<table>",
            f"  <independentVar lookup=\"row\">{INPUT_PROPERTY['x_ft']}</independentVar>",

@@ -18,10 +18,11 @@ import sys
 
 import numpy as np
 
+from ..frames import dcm_to_euler321, euler321_to_dcm_many
 from ..geometry import load_geometry
 from ..paths import AIRCRAFT_DIR, shared_data
 from .flowfield import AircraftField
-from .generate import BODY_FROM_STRUCT, pose_coefficients
+from .generate import pose_coefficients
 from .storeloads import StoreLoads
 
 GEOMETRY = AIRCRAFT_DIR / "eglin_wing" / "geometry.toml"
@@ -36,15 +37,6 @@ def _read(path) -> dict[str, np.ndarray]:
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
-def euler321_to_dcm(psi, theta, phi) -> np.ndarray:
-    """Carrier-to-store direction cosine matrices for 3-2-1 Euler angles (rad), shape (..., 3, 3)."""
-    cps, sps, cth, sth, cph, sph = np.cos(psi), np.sin(psi), np.cos(theta), np.sin(theta), np.cos(phi), np.sin(phi)
-    return np.stack([
-        np.stack([cth * cps, cth * sps, -sth], -1),
-        np.stack([sph * sth * cps - cph * sps, sph * sth * sps + cph * cps, sph * cth], -1),
-        np.stack([cph * sth * cps + sph * sps, cph * sth * sps - sph * cps, cph * cth], -1)], -2)
-
-
 def compare(every: int = 20, station: str = "pylon") -> dict[str, dict[str, np.ndarray]]:
     """Model and CFD coefficients along the CFD trajectory (every ``every``-th CFD sample), the store
     under the right wing (``station="pylon"``) or the left (``"pylon_left"``)."""
@@ -56,16 +48,12 @@ def compare(every: int = 20, station: str = "pylon") -> dict[str, dict[str, np.n
     st = geo.station(station)
     loads = StoreLoads()
     disp_b = np.column_stack([traj["dx_fwd_ft"][sel], traj["dy_right_ft"][sel], traj["dz_down_ft"][sel]])
-    c_to_s = euler321_to_dcm(*(np.radians(traj[k][sel]) for k in ("yaw_deg_noseRight", "pitch_deg_noseUp",
+    c_to_s = euler321_to_dcm_many(*(np.radians(traj[k][sel]) for k in ("yaw_deg_noseRight", "pitch_deg_noseUp",
                                                                    "roll_deg_rightWingDown")))
     rot = np.swapaxes(c_to_s, -1, -2)  # columns: store axes in carrier axes
     carriage_b = geo.to_body_ft(st.carriage_cg_ft)
     pts_b = carriage_b + disp_b[:, None, :] + np.einsum("kij,nj->kni", rot, loads.points())
-    pts_s = np.asarray(geo.cg_ft) + pts_b * BODY_FROM_STRUCT
-    field = AircraftField(geo, MACH, st)
-    fx, fz = field.unit_fields(pts_s.reshape(-1, 3))
-    fx_b = (fx * BODY_FROM_STRUCT).reshape(pts_b.shape)
-    fz_b = (fz * BODY_FROM_STRUCT).reshape(pts_b.shape)
+    fx_b, fz_b = AircraftField(geo, MACH, st).unit_fields_body(pts_b)
     # The store's own velocity relative to the carrier adds to its motion through the air (u, v, w
     # of the CFD file are in the store's body axes; rotate to carrier axes, per unit V).
     v_store_s = np.column_stack([traj[k][sel] for k in ("u_fwd_ft_s", "v_right_ft_s", "w_down_ft_s")]) / V_FPS
@@ -97,8 +85,7 @@ class _FieldLoads:
 
     def __call__(self, disp_b, rot, v_rel_b) -> dict:
         pts_b = self.carriage_b + disp_b + self.loads.points() @ rot.T
-        fx, fz = self.field.unit_fields(np.asarray(self.geo.cg_ft) + pts_b * BODY_FROM_STRUCT)
-        fx_b, fz_b = fx * BODY_FROM_STRUCT, fz * BODY_FROM_STRUCT
+        fx_b, fz_b = self.field.unit_fields_body(pts_b)
         return _with_motion(fx_b[None], fz_b[None], rot[None], (v_rel_b / V_FPS)[None], self.loads)
 
 
@@ -118,9 +105,9 @@ def fly(station: str = "pylon_left", t_end_s: float = 0.5, dt_s: float = 0.0005)
     (quasi-steady, with the store's motion through the air) plus the store XML's damping.
     Mass, inertia, feet, stroke and damping derivatives are read back from the store's JSBSim model."""
     from ..fdm import new_fdm, Props  # the store's numbers live in its XML
-    from ..store import ejector_feet, mass_properties
+    from ..store import STORE_MODEL, ejector_feet, mass_properties, reference_area_ft2, reference_length_ft
 
-    fdm = new_fdm("eglin_store")
+    fdm = new_fdm(STORE_MODEL)
     props = Props(fdm)
     props["ic/h-sl-ft"] = 26000.0
     props["ic/mach"] = MACH
@@ -128,7 +115,7 @@ def fly(station: str = "pylon_left", t_end_s: float = 0.5, dt_s: float = 0.0005)
     mp = mass_properties(props)
     feet = ejector_feet(props)
     stroke = props["ejector/stroke-ft"]
-    s_ref, l_ref = props["metrics/Sw-sqft"], props["metrics/cbarw-ft"]
+    s_ref, l_ref = reference_area_ft2(props), reference_length_ft(props)
     damp = np.array([props["storesep/aero/Clp-per-rad"], props["storesep/aero/Cmq-per-rad"],
                      props["storesep/aero/Cnr-per-rad"]])
     g = props["accelerations/gravity-ft_sec2"]
@@ -165,8 +152,6 @@ def fly(station: str = "pylon_left", t_end_s: float = 0.5, dt_s: float = 0.0005)
     ejecting = True
     for k in range(n + 1):
         t = k * dt_s
-        from ..frames import dcm_to_euler321
-
         psi, theta, phi = dcm_to_euler321(_quat_to_dcm(y[6:10] / np.linalg.norm(y[6:10])))
         out[k] = (t, *y[:3], *np.degrees([psi, theta, phi]))
         if k == n:

@@ -22,11 +22,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..frames import STRUCTURAL_TO_BODY
 from ..geometry import CarrierGeometry, Station
 from . import vlm
 from .bodies import SlenderBody, source_velocity
 
-THICKNESS_CORE_FT = 0.25  # as vlm.FIELD_CORE_FT: points within a source spacing of the sheet are not resolved
+THICKNESS_CORE_FT = vlm.FIELD_CORE_FT  # points within a source spacing of the sheet are not resolved
 
 
 def naca4_thickness(xi, t):
@@ -68,9 +69,9 @@ class PanelCounts:
     pylon_span: int = 3
 
 
-def _surfaces(geo: CarrierGeometry, station: Station | None, n: PanelCounts) -> list:
+def _surfaces(geo: CarrierGeometry, station: Station | None, n: PanelCounts, with_tail: bool = True) -> list:
     """Panel corners of the lifting surfaces; and each surface's (chord panels, thickness ratio)."""
-    w, t = geo.wing, geo.horizontal_tail
+    w, t = geo.wing, geo.horizontal_tail if with_tail else None
     edges = [abs(station.y_ft) / (w.span_ft * math.cos(math.radians(w.dihedral_deg)))] if station is not None else []
     wing = vlm.trapezoid_panels(w.root_le_ft, w.root_chord_ft, w.tip_chord_ft, w.span_ft, w.le_sweep_deg,
                                 w.dihedral_deg, n.wing_chord, n.wing_span, span_fractions=edges)
@@ -105,9 +106,7 @@ class AircraftField:
         self.mach = float(mach)
         self.beta = math.sqrt(1.0 - self.mach ** 2)
         counts = counts or PanelCounts()
-        surfaces, thick = _surfaces(geo, station, counts)
-        if not with_tail and geo.horizontal_tail is not None:
-            surfaces, thick = surfaces[:2] + surfaces[4:], thick[:2] + thick[4:]
+        surfaces, thick = _surfaces(geo, station, counts, with_tail)
         self.lattice = vlm.lattice_from_corners(surfaces, self.beta)
         src = [thickness_sources(c, nc, tc) for c, (nc, tc) in zip(surfaces, thick) if with_thickness and tc > 0]
         self.sources = (np.vstack([p for p, _ in src]), np.concatenate([q for _, q in src])) if src else None
@@ -142,6 +141,13 @@ class AircraftField:
         if self.sources is not None:
             fx = fx + source_velocity(p, self.sources[0], self.sources[1], self.mach, core_ft=THICKNESS_CORE_FT)
         return fx, fz + v[:, :, 1]
+
+    def unit_fields_body(self, points_b_ft) -> tuple[np.ndarray, np.ndarray]:
+        """``unit_fields`` at points in aircraft body axes about the CG (..., 3), returned in body
+        axes with the points' shape (the geometry's structural frame in between)."""
+        pts_b = np.asarray(points_b_ft, float)
+        fx, fz = self.unit_fields((np.asarray(self.geo.cg_ft) + pts_b * STRUCTURAL_TO_BODY).reshape(-1, 3))
+        return (fx * STRUCTURAL_TO_BODY).reshape(pts_b.shape), (fz * STRUCTURAL_TO_BODY).reshape(pts_b.shape)
 
     def wing_lift_slope_per_rad(self) -> float:
         """CL_alpha of the lifting surfaces on the reference area (unit normal onset = alpha of 1 rad, linear)."""

@@ -110,7 +110,7 @@ class Problems:
         return [f"{s}: {t}" for s, t in self.items]
 
     def __bool__(self) -> bool:
-        return bool(self.lines)
+        return bool(self.items)
 
     def all_lines(self) -> list[str]:
         tail = [f"... and {self.suppressed} more problems"] if self.suppressed else []

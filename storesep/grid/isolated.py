@@ -36,11 +36,12 @@ MACH_BP = (0.85, 0.95, 1.05)
 
 
 @lru_cache(maxsize=2)
-def raw_table(path=None) -> dict[tuple[float, float, float], dict[str, float]]:
+def raw_table() -> dict[tuple[float, float, float], dict[str, float]]:
     """{(mach, alpha_deg, beta_raw_deg): {cfx, cfy, cfz, cmx, cmy, cmz}} from the shared file."""
-    path = path or shared_data(*RAW_FILE)
+    path = shared_data(*RAW_FILE)
     try:
-        rows = list(csv.DictReader(open(path, encoding="utf-8")))
+        with open(path, encoding="utf-8") as fh:
+            rows = list(csv.DictReader(fh))
     except FileNotFoundError:
         raise InputError(path, "isolated store data not found (set STORESEP_SHARED to the shared folder)") from None
     out = {}
@@ -75,14 +76,32 @@ def beta0_table(coef: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return np.array(MACH_BP), al, vals
 
 
+def _held(mach_bp, bp, values, mach: float, x) -> np.ndarray:
+    """Linear in x over ``bp``; in Mach linear between the table's Mach numbers and held beyond."""
+    m = min(max(float(mach), mach_bp[0]), mach_bp[-1])
+    col = np.array([np.interp(m, mach_bp, values[:, j]) for j in range(len(bp))])
+    return np.interp(x, bp, col)
+
+
 def beta0(coef: str, mach: float, alpha_deg) -> np.ndarray:
     """Isolated coefficient at beta 0, linear in alpha; in Mach linear between 0.85 and 0.95 and held
     below 0.85 (the grid's Mach 0.8 is subcritical like 0.85; the table has no lower Mach and linear
     extrapolation through the transonic drag rise would be wrong)."""
-    mbp, al, v = beta0_table(coef)
-    m = min(max(float(mach), mbp[0]), mbp[-1])
-    col = np.array([np.interp(m, mbp, v[:, j]) for j in range(len(al))])
-    return np.interp(alpha_deg, al, col)
+    return _held(*beta0_table(coef), mach, alpha_deg)
+
+
+def sideslip_increment(coef: str, mach: float, beta_deg) -> np.ndarray:
+    """The isolated store's own-sideslip increment as the store XML tabulates it (CY and CLN; zero
+    for the others), held at the table's ends."""
+    if coef not in ("CY", "CLN"):
+        return np.zeros_like(np.asarray(beta_deg, float))
+    return _held(*sideslip_increment_table(coef), mach, beta_deg)
+
+
+def level(coef: str, mach: float, alpha_deg, beta_deg=0.0) -> np.ndarray:
+    """The isolated store at its own angle of attack and sideslip: the beta-0 table plus the
+    own-sideslip increment (the freestream level of a generated grid database)."""
+    return beta0(coef, mach, alpha_deg) + sideslip_increment(coef, mach, beta_deg)
 
 
 def sideslip_increment_table(coef: str, alpha_deg: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

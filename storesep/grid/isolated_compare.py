@@ -8,7 +8,6 @@ docs/grid_database.md, "Corrections examined").
 
 from __future__ import annotations
 
-import math
 import sys
 
 import numpy as np
@@ -26,13 +25,12 @@ def compare(alpha_deg=np.arange(-20.0, 20.5, 1.0)) -> dict:
     loads = StoreLoads()
     out = {}
     for m in MACHS:
-        model = {c: np.array([float(loads.uniform(a, 0.0, m)[c]) for a in alpha_deg]) for c in COEFS}
+        u = loads.uniform(np.asarray(alpha_deg, float), 0.0, m)
+        model = {c: np.asarray(u[c], float) for c in COEFS}
         al = isolated.alpha_breakpoints(m)
         al = al[(al >= alpha_deg[0]) & (al <= alpha_deg[-1])]
         data = {c: np.array([isolated.coefficients(m, float(a), 0.0)[c] for a in al]) for c in COEFS}
-        r = math.radians(10.0)
-        slopes = {c: ((float(loads.uniform(5.0, 0.0, m)[c]) - float(loads.uniform(-5.0, 0.0, m)[c])) / r,
-                      isolated.slope_per_rad(c, m)) for c in COEFS}
+        slopes = {c: (loads.slope_per_rad(c, m), isolated.slope_per_rad(c, m)) for c in COEFS}
         out[m] = {"alpha_deg": np.asarray(alpha_deg), "model": model, "data_alpha_deg": al, "data": data,
                   "slopes": slopes}
     return out

@@ -179,13 +179,13 @@ class StoreLoads:
     def points(self) -> np.ndarray:
         return np.vstack([self.axis_pts, self.fin_pts])
 
-    def coefficients(self, vel_rel: np.ndarray, mach: float, v_ref: float = 1.0) -> dict[str, np.ndarray]:
+    def coefficients(self, vel_rel: np.ndarray, mach: float) -> dict[str, np.ndarray]:
         """Coefficients for store velocities relative to the local air ``vel_rel`` (..., n_points, 3) in
-        store body axes, per freestream speed ``v_ref``. Leading axes broadcast (many poses at once)."""
+        store body axes, per unit freestream speed. Leading axes broadcast (many poses at once)."""
         s = self.shape
         n_ax = len(self.axis_pts)
-        va = vel_rel[..., :n_ax, :] / v_ref
-        vf = vel_rel[..., n_ax:, :] / v_ref
+        va = vel_rel[..., :n_ax, :]
+        vf = vel_rel[..., n_ax:, :]
         q_ratio = np.sum(va * va, axis=-1)  # local dynamic pressure / freestream
         u = va[..., 0]
         v = va[..., 1]
@@ -255,3 +255,9 @@ class StoreLoads:
         vel = np.stack([np.cos(a) * np.cos(b), np.sin(b) * np.ones_like(a), np.sin(a) * np.cos(b)], axis=-1)
         vel = np.broadcast_to(vel[..., None, :], vel.shape[:-1] + (self.n_points, 3))
         return self.coefficients(vel, mach)
+
+    def slope_per_rad(self, coef: str, mach: float, half_width_deg: float = 5.0) -> float:
+        """Central-difference alpha slope of the model's isolated coefficient at 0 deg, per rad (the
+        secant ``isolated.slope_per_rad`` takes of the data)."""
+        h = half_width_deg
+        return float((self.uniform(h, 0.0, mach)[coef] - self.uniform(-h, 0.0, mach)[coef]) / math.radians(2 * h))

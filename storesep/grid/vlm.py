@@ -36,8 +36,6 @@ class Lattice:
     b: np.ndarray  # (n, 3) bound-leg end
     cp: np.ndarray  # (n, 3) control points
     normal: np.ndarray  # (n, 3) unit normals
-    area: np.ndarray  # (n,) panel areas (physical, unstretched)
-    surface: np.ndarray  # (n,) surface index of each panel
 
 
 def trapezoid_panels(root_le, root_chord, tip_chord, span, le_sweep_deg, dihedral_deg, n_chord, n_span,
@@ -87,10 +85,9 @@ def mirror_y(corners):
 
 def lattice_from_corners(surfaces: list, beta: float = 1.0) -> Lattice:
     """Build the horseshoe lattice from panel corners (le_left, le_right, te_left, te_right), stretched by 1/beta in x."""
-    a, b, cp, nrm, area, sid = [], [], [], [], [], []
+    a, b, cp, nrm = [], [], [], []
     st = np.array([1.0 / beta, 1.0, 1.0])
-    for k, (le_l, le_r, te_l, te_r) in enumerate(surfaces):
-        area_phys = 0.5 * np.linalg.norm(np.cross(te_r - le_l, le_r - te_l), axis=1)
+    for le_l, le_r, te_l, te_r in surfaces:
         le_l, le_r, te_l, te_r = (c * st for c in (le_l, le_r, te_l, te_r))
         a.append(le_l + 0.25 * (te_l - le_l))
         b.append(le_r + 0.25 * (te_r - le_r))
@@ -101,9 +98,7 @@ def lattice_from_corners(surfaces: list, beta: float = 1.0) -> Lattice:
         # Diagonals (TE_right - LE_left) x (LE_right - TE_left): +z for a surface spanning +y.
         n = n / np.linalg.norm(n, axis=1)[:, None]
         nrm.append(n)
-        area.append(area_phys)
-        sid.append(np.full(len(le_l), k))
-    return Lattice(np.vstack(a), np.vstack(b), np.vstack(cp), np.vstack(nrm), np.concatenate(area), np.concatenate(sid))
+    return Lattice(np.vstack(a), np.vstack(b), np.vstack(cp), np.vstack(nrm))
 
 
 def _segment_velocity(p, a, b, core=CORE_FT):
@@ -154,9 +149,8 @@ def induced_velocity(points_ft, lat: Lattice, gamma: np.ndarray, beta: float = 1
     return out if gamma.ndim == 2 else out[..., 0]
 
 
-def lift_coefficient(lat: Lattice, gamma: np.ndarray, v_inf: float, s_ref: float, surfaces=None) -> float:
-    """Kutta-Joukowski lift (z force for flat panels, freestream along x) of the given surfaces / (q S)."""
+def lift_coefficient(lat: Lattice, gamma: np.ndarray, v_inf: float, s_ref: float) -> float:
+    """Kutta-Joukowski lift (z force for flat panels, freestream along x) of the lattice / (q S)."""
     seg = lat.b - lat.a  # bound legs, stretched; y and z spans are physical
     force = np.cross(np.array([1.0, 0.0, 0.0])[None, :] * v_inf, seg) * gamma[:, None]  # rho = 1
-    mask = np.ones(len(gamma), bool) if surfaces is None else np.isin(lat.surface, surfaces)
-    return float(force[mask, 2].sum() / (0.5 * v_inf ** 2 * s_ref))
+    return float(force[:, 2].sum() / (0.5 * v_inf ** 2 * s_ref))

@@ -68,12 +68,9 @@ def grid_figure(db: GridDatabase, path=None, geometry=None, mach: float | None =
 def _planform(ax, geo, db: GridDatabase):
     """Top view in structural axes (x aft, y right): wing, tail, fuselage, the station's grid box."""
     for panel in (p for p in (geo.wing, geo.horizontal_tail) if p is not None):
-        x0, y0, _ = panel.root_le_ft
-        x1, y1, _ = panel.tip_le_ft()
         for sgn in (1, -1):
-            xs = [x0, x1, x1 + panel.tip_chord_ft, x0 + panel.root_chord_ft, x0]
-            ys = [sgn * y0, sgn * y1, sgn * y1, sgn * y0, sgn * y0]
-            ax.plot(ys, xs, "k-", lw=1)
+            pts = panel.outline_ft(sgn)
+            ax.plot(pts[:, 1], pts[:, 0], "k-", lw=1)
     f = geo.fuselage
     if f is not None:
         ax.fill_betweenx(f.profile_x_ft, -f.profile_radius_ft, f.profile_radius_ft, color="0.85")
