@@ -1,16 +1,18 @@
-"""What-if databases (storesep.grid.increment): the increment over the isolated store scaled.
+"""What-if databases (storesep grid increment, storesep.grid.increment): the increment over the isolated store scaled.
 
 The isolated level it subtracts is the one `grid generate` adds: with no perturbation flow the
 generator's pose coefficients equal it exactly, for a pitched store at any aoa."""
 
 import math
+import subprocess
+import sys
 
 import numpy as np
 import pytest
 
 from storesep.grid import generate, isolated
 from storesep.grid.format import COEFFICIENTS, load_database
-from storesep.grid.increment import isolated_level, main, scaled
+from storesep.grid.increment import isolated_level, scaled
 from storesep.grid.storeloads import StoreLoads
 from storesep.paths import DATA_DIR
 
@@ -39,12 +41,18 @@ def test_scaling_the_increment():
             assert two[c] is db.values[c]
 
 
-def test_written_what_if_database_loads(tmp_path, capsys):
+def test_written_what_if_database_loads(tmp_path):
     dst = tmp_path / "clm_x2"
-    assert main([str(SHIPPED), str(dst), "--coef", "CLM", "--factor", "2"]) == 0
+    r = _cli("grid", "increment", SHIPPED, dst, "--coef", "CLM", "--factor", "2")
+    assert r.returncode == 0, r.stderr
     db2 = load_database(dst)
     ref = scaled(load_database(SHIPPED), "CLM", 2.0)["CLM"]
     assert np.allclose(db2.values["CLM"], ref, rtol=1e-6, atol=1e-7)  # written to 7 significant digits
-    assert "times 2" in db2.meta["database"]["source"]
-    assert main([str(SHIPPED), str(tmp_path / "bad"), "--coef", "CXX", "--factor", "2"]) == 2
-    assert "one of CN" in capsys.readouterr().err
+    assert "times 2" in db2.meta["database"]["source"] and db2.name == "clm_x2"
+    r = _cli("grid", "increment", SHIPPED, tmp_path / "bad", "--coef", "CXX", "--factor", "2")
+    lines = r.stderr.strip().splitlines()
+    assert r.returncode == 2 and len(lines) == 1 and "one of CN" in lines[0], r.stderr
+
+
+def _cli(*args):
+    return subprocess.run([sys.executable, "-m", "storesep.cli", *map(str, args)], capture_output=True, text=True)

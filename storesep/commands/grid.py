@@ -1,4 +1,4 @@
-"""``storesep grid check|build|generate``: the grid database's subcommands (parsing and printing only)."""
+"""``storesep grid check|build|generate|increment``: the grid database's subcommands (parsing and printing only)."""
 
 from __future__ import annotations
 
@@ -31,6 +31,15 @@ def register(subparsers) -> None:
                    help="leave the aircraft out (the isolated store's freestream loads at every point)")
     g.set_defaults(func=_generate)
 
+    i = sub.add_parser("increment", help="a what-if database: one coefficient's interference increment scaled",
+                       description="Write the database SRC with COEF's increment over the isolated store (the "
+                       "flow-field model's share of a generated database) times FACTOR, into the folder DST.")
+    i.add_argument("src", help="database folder data/grids/<name>/")
+    i.add_argument("dst", help="folder to write (its name becomes the database's)")
+    i.add_argument("--coef", default="CLM", help="coefficient to scale (default CLM)")
+    i.add_argument("--factor", type=float, required=True, help="scale of its increment (0: the isolated store)")
+    i.set_defaults(func=_increment)
+
 
 def _check(args) -> int:
     from ..grid.check import check_database, coverage_summary
@@ -53,6 +62,14 @@ def _build(args) -> int:
     db = load_database(args.path)
     out = build(db, Path(args.output) if args.output else DEFAULT_OUTPUT)
     print(f"wrote {out} from {db.name} ({db.n_points()} points)")
+    return 0
+
+
+def _increment(args) -> int:
+    from ..grid.increment import write_scaled
+
+    folder = write_scaled(args.src, args.dst, args.coef, args.factor)
+    print(f"wrote {folder}; the store uses it after: storesep grid build {folder}")
     return 0
 
 

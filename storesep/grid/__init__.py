@@ -7,7 +7,9 @@
 - ``vlm``, ``bodies``, ``flowfield``: the carrier's velocity field (vortex lattice, sources/doublets)
 - ``storeloads``: the store's loads from the local flow (slender body, crossflow, fins)
 - ``generate``: a database from the flow-field model (``grid generate``)
-- ``eglin_compare``: the model on the Eglin wing/pylon against the public CFD (a report)
+- ``increment``: what-if databases, one coefficient's flow-field increment scaled (``grid increment``)
+- ``eglin_compare``, ``isolated_compare``: the model on the Eglin wing/pylon against the public CFD,
+  and the isolated store against the third-party table (reports with figures)
 
 Core modules: no matplotlib, no JSBSim (except ``eglin_compare.fly``, which reads the store's numbers back).
 """

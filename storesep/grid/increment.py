@@ -7,17 +7,15 @@ k = 1: the database itself) asks how much a verdict leans on the model's share, 
 pitching moment, whose isolated slope is a half to a quarter of the table's
 (docs/grid_database.md, "Corrections examined").
 
-    python -m storesep.grid.increment SRC DST --coef CLM --factor 2
+    storesep grid increment SRC DST --coef CLM --factor 2
 
-Only CN, CLM and CAT have a level that depends on the grid point alone (the isolated store in
-its own pitch plane: beta 0, so its CY, CLN and CLL levels are the table's beta-0 values too);
-the other columns are copied.
+The level is the isolated store at alpha = aoa + theta, beta 0 (the grid's poses pitch the store
+only); the coefficients not scaled are copied.
 """
 
 from __future__ import annotations
 
-import argparse
-import sys
+import copy
 from pathlib import Path
 
 import numpy as np
@@ -28,10 +26,11 @@ from .format import COEFFICIENTS, load_database, write_database
 
 
 def isolated_level(db, coef: str) -> np.ndarray:
-    """The isolated store's value at every grid point (store alpha = aoa + theta, beta 0)."""
+    """The isolated store's value at every grid point (store alpha = aoa + theta, beta 0): the
+    level ``generate.pose_coefficients`` adds (``isolated.level``)."""
     b = db.breakpoints
-    mach, theta, aoa = np.meshgrid(b["mach"], b["theta_deg"], b["aoa_deg"], indexing="ij")
-    lvl = np.vectorize(lambda m, a: float(isolated.beta0(coef, m, a)))(mach, aoa + theta)  # [mach, theta, aoa]
+    theta, aoa = np.meshgrid(b["theta_deg"], b["aoa_deg"], indexing="ij")
+    lvl = np.array([isolated.level(coef, m, aoa + theta) for m in b["mach"]])  # [mach, theta, aoa]
     # Broadcast over x, y, z (DIMENSIONS order: mach, x, y, z, theta, aoa).
     return np.broadcast_to(lvl[:, None, None, None, :, :], db.values[coef].shape)
 
@@ -46,29 +45,16 @@ def scaled(db, coef: str, factor: float) -> dict[str, np.ndarray]:
     return values
 
 
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m storesep.grid.increment", description=__doc__.split("\n\n")[0])
-    ap.add_argument("src", type=Path)
-    ap.add_argument("dst", type=Path)
-    ap.add_argument("--coef", default="CLM")
-    ap.add_argument("--factor", type=float, required=True)
-    args = ap.parse_args(argv)
-    try:
-        db = load_database(args.src)
-        values = scaled(db, args.coef, args.factor)
-    except InputError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-    meta = {k: dict(v) for k, v in db.meta.items() if k not in ("breakpoints", "units")}
-    meta["database"]["name"] = args.dst.name
-    meta["database"]["source"] = (f"{db.meta['database'].get('source', '')}; then {args.coef}'s increment over the "
-                                  f"isolated store times {args.factor:g} (storesep.grid.increment, from {db.name})")
-    write_database(args.dst, meta, db.breakpoints, values,
-                   header_comments=[f"{args.dst.name}: {db.name} with {args.coef}'s interference increment "
-                                    f"times {args.factor:g} (storesep.grid.increment)"])
-    print(f"wrote {args.dst}")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())
+def write_scaled(src, dst, coef: str, factor: float) -> Path:
+    """``storesep grid increment``: the database ``src`` with ``coef``'s increment times ``factor``,
+    written to the folder ``dst`` (named after it)."""
+    db = load_database(src)
+    values = scaled(db, coef, factor)
+    dst = Path(dst)
+    meta = copy.deepcopy(db.meta)  # write_database replaces the breakpoints and units tables
+    meta["database"]["name"] = dst.name
+    meta["database"]["source"] = (f"{db.meta['database'].get('source', '')}; then {coef}'s increment over the "
+                                  f"isolated store times {factor:g} (storesep grid increment, from {db.name})")
+    return write_database(dst, meta, db.breakpoints, values,
+                          header_comments=[f"{dst.name}: {db.name} with {coef}'s interference increment "
+                                           f"times {factor:g} (storesep grid increment)"])
