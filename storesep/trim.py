@@ -260,7 +260,7 @@ class _Model:
         self.fdm.run_ic()
         self.fdm.run_ic()
         self.evaluations += 1
-        return np.array([p[a] for a in ACCELERATIONS])
+        return _accelerations(p)
 
     def current_unknowns(self) -> np.ndarray:
         p = self.props
@@ -292,12 +292,20 @@ def _jsbsim_trim(model: _Model, cond: TrimCondition) -> tuple[bool, str]:
     return (False, f"JSBSim trim failed ({err})") if err else (True, "")
 
 
+def _thrust_property(p: Props) -> str:
+    """The engine's thrust: the generated F-16's own output, else JSBSim's propulsion force."""
+    return "storesep/f16/engine/thrust-lbf" if p.has("storesep/f16/engine/thrust-lbf") else "forces/fbx-prop-lbs"
+
+
+def _accelerations(p: Props) -> np.ndarray:
+    return np.array([p[a] for a in ACCELERATIONS])
+
+
 def _max_thrust_lbf(model: _Model) -> float:
     """Thrust at full throttle at the condition (the engine model, steady state)."""
     p = model.props
-    name = "storesep/f16/engine/thrust-lbf" if p.has("storesep/f16/engine/thrust-lbf") else "forces/fbx-prop-lbs"
     model.apply(0.0, 0.0, 1.0, 0.0, 0.0, 0.0)
-    return p[name]
+    return p[_thrust_property(p)]
 
 
 HOLD_TOL_DEG = 1e-3
@@ -383,7 +391,7 @@ def _trim(fdm, condition: TrimCondition) -> TrimResult:
 
     ok, reason = _jsbsim_trim(model, condition)
     if ok:
-        acc = np.array([props[a] for a in ACCELERATIONS])
+        acc = _accelerations(props)
         held = _holds_condition(model)
         if _residuals_ok(acc, free_udot=False) and held:
             return _result(model, "trimmed", "", "jsbsim")
@@ -466,9 +474,9 @@ def _result(model: _Model, status: str, reason: str, solver: str) -> TrimResult:
 
 def _read_result(model: _Model, status: str, reason: str, solver: str) -> TrimResult:
     p, c, fdm = model.props, model.cond, model.fdm
-    acc = [p[a] for a in ACCELERATIONS]
+    acc = _accelerations(p).tolist()
     lef = p["fcs/lef-pos-deg"] if p.has("fcs/lef-pos-deg") else None
-    thrust = p["storesep/f16/engine/thrust-lbf"] if p.has("storesep/f16/engine/thrust-lbf") else p["forces/fbx-prop-lbs"]
+    thrust = p[_thrust_property(p)]
     xcg = None
     from .f16model.cg import XCG_REF, xcg_cbar
 
