@@ -22,11 +22,15 @@ def ecef_position(props) -> np.ndarray:
     return np.array([props["position/ecef-x-ft"], props["position/ecef-y-ft"], props["position/ecef-z-ft"]])
 
 
+def _geocentric(r_ec_ft) -> tuple[float, float]:
+    """Geocentric longitude and latitude (rad) of an ECEF position."""
+    return math.atan2(r_ec_ft[1], r_ec_ft[0]), math.atan2(r_ec_ft[2], math.hypot(r_ec_ft[0], r_ec_ft[1]))
+
+
 def place(fdm, props, r_ec_ft, ec_to_b, v_ec_fps, w_b_rad_s, iterations=6, tol_ft=1e-9):
     """Initial conditions reproducing the ECEF state; returns the final position error (ft)."""
     r_ec_ft = np.asarray(r_ec_ft, float)
-    lon = math.atan2(r_ec_ft[1], r_ec_ft[0])
-    lat = math.atan2(r_ec_ft[2], math.hypot(r_ec_ft[0], r_ec_ft[1]))
+    lon, lat = _geocentric(r_ec_ft)
     props["ic/long-gc-deg"] = lon * DEG_PER_RAD
     props["ic/lat-gc-deg"] = lat * DEG_PER_RAD
     h = props["ic/h-sl-ft"]
@@ -50,8 +54,7 @@ def place(fdm, props, r_ec_ft, ec_to_b, v_ec_fps, w_b_rad_s, iterations=6, tol_f
         err = float(np.linalg.norm(d))
         # Position correction: radial part through the altitude, tangential through lat/lon.
         h += float(d @ (r_now / np.linalg.norm(r_now)))
-        lon_now = math.atan2(r_now[1], r_now[0])
-        lat_now = math.atan2(r_now[2], math.hypot(r_now[0], r_now[1]))
+        lon_now, lat_now = _geocentric(r_now)
         props["ic/long-gc-deg"] = props["ic/long-gc-deg"] + (lon - lon_now) * DEG_PER_RAD
         props["ic/lat-gc-deg"] = props["ic/lat-gc-deg"] + (lat - lat_now) * DEG_PER_RAD
         if err < tol_ft:
