@@ -202,9 +202,9 @@ class ClearanceMonitor:
         """The store has moved at most ``travel_ft`` (relative to the aircraft) since the last
         call: query what must be queried at this pose. Returns (contact part indices, whether
         the minimum distance fell); ``min_distance_ft``/``min_part`` hold the minimum so far
-        over the counted parts. ``skip_mask`` marks parts not counted now."""
+        over the counted parts. ``skip_mask`` (a sequence of bools) marks parts not counted now."""
         self._travel_ft = travel = self._travel_ft + travel_ft
-        skipped = self._skipped if skip_mask is None else [bool(b) for b in skip_mask]
+        skipped = self._skipped if skip_mask is None else skip_mask
         expiry = self._expiry
         threshold = max(self.min_distance_ft, 0.0)
         limit = travel + threshold

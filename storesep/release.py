@@ -231,7 +231,9 @@ def run_release(scn: Scenario, history_every_s: float | None = 0.05, progress=No
     clearance = Clearance(parts, cfg.store_boxes)
     monitor = ClearanceMonitor(clearance)
     names = [p.name for p in parts]
-    own_pylon = np.array([n == pylon_name(station.name) for n in names])
+    # The pylon the store hangs from (not counted during the stroke); None if the model has none.
+    own_pylon = [n == pylon_name(station.name) for n in names]
+    pylon_idx = own_pylon.index(True) if any(own_pylon) else None
 
     ps["ic/h-sl-ft"] = pa["position/h-sl-ft"]
     ps["storesep/aero/damping-on"] = 1.0
@@ -281,7 +283,7 @@ def run_release(scn: Scenario, history_every_s: float | None = 0.05, progress=No
     alpha_prev = get_alpha()
     # One read per step: both raw states (28), then alpha, Nz, Mach (aircraft), grid flag (store).
     g32 = ac.getters + st.getters + [get_alpha, get_nz, get_mach, get_outside]
-    skip_names = {names[i] for i in np.flatnonzero(own_pylon)}
+    skip_names = {names[pylon_idx]} if pylon_idx is not None else set()
     radius, margin, travel_bound, slack = monitor.radius_ft, monitor.MARGIN, 0.0, monitor.slack_ft
     run_a, run_s = fdm_a.run, fdm_s.run
     record = []
@@ -317,7 +319,7 @@ def run_release(scn: Scenario, history_every_s: float | None = 0.05, progress=No
             # (backwards from this state), so that the miss distance does not depend on where the
             # steps fall (it is usually the closest approach of the whole release).
             pylon_pending = False
-            d_eos, hit = _own_pylon_at_cutoff(clearance, own_pylon, ejectors.end_of_stroke_s(), t, d_a, v_rel,
+            d_eos, hit = _own_pylon_at_cutoff(clearance, pylon_idx, ejectors.end_of_stroke_s(), t, d_a, v_rel,
                                               a_to_s, w_rel)
             if d_eos is not None and d_eos < monitor.min_distance_ft:
                 monitor.min_distance_ft, monitor.min_part = d_eos, hit
@@ -358,8 +360,8 @@ def run_release(scn: Scenario, history_every_s: float | None = 0.05, progress=No
             if reaction is not None:
                 reaction.write(avg, last)
             ejector_on = not driver.finished
-            if not ejector_on and own_pylon.any():
-                monitor.reset_part(int(np.flatnonzero(own_pylon)[0]))
+            if not ejector_on and pylon_idx is not None:
+                monitor.reset_part(pylon_idx)
                 pylon_pending, slack = True, monitor.slack_ft
         # Grid inputs for the next state: position and aircraft alpha predicted one step ahead.
         set_x(r_rel[0] + v_rel[0] * dt)
@@ -393,17 +395,17 @@ def run_release(scn: Scenario, history_every_s: float | None = 0.05, progress=No
     return res
 
 
-def _own_pylon_at_cutoff(clearance, own_pylon, t_cut, t, d_a, v_rel, a_to_s, w_rel):
-    """Signed distance to the own pylon at the cut-off instant t_cut (<= t), with the pose taken
-    back from this step's at its relative velocity and rate; (None, -1) without a pylon."""
-    idx = np.flatnonzero(own_pylon)
-    if not idx.size or t_cut is None:
+def _own_pylon_at_cutoff(clearance, pylon_idx, t_cut, t, d_a, v_rel, a_to_s, w_rel):
+    """Signed distance to the own pylon (part ``pylon_idx``) at the cut-off instant t_cut (<= t),
+    with the pose taken back from this step's at its relative velocity and rate; (None, -1)
+    without a pylon."""
+    if pylon_idx is None or t_cut is None:
         return None, -1
     tau = min(t_cut - t, 0.0)
     d_cut = np.array(d_a) + np.array(v_rel) * tau
     a_cut = ej.predicted_c_to_b(np.array(a_to_s).reshape(3, 3), np.array(w_rel), tau)
     clearance.place_store(d_cut, a_cut)
-    return clearance.part_distance(int(idx[0])), int(idx[0])
+    return clearance.part_distance(pylon_idx), pylon_idx
 
 
 _RAW_N = 47
