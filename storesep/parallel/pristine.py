@@ -15,6 +15,10 @@ import sys
 
 _PRISTINE: dict[str, tuple] = {}
 _OWNER_PID = None
+# Models handed out in a forked child, kept referenced until the child ends: a child leaves by
+# os._exit (storesep/parallel/forking.py), so nothing needs them freed, and tearing down the two
+# FDMs when the release lets go of them costs ~7 ms of a ~95 ms Monte Carlo release.
+_TAKEN: list = []
 
 
 def fork_available() -> bool:
@@ -43,4 +47,7 @@ def take(kind: str, model: str):
     """A pristine (fdm, props) in a forked child, or None (then the caller loads one)."""
     if _OWNER_PID is None or os.getpid() == _OWNER_PID:
         return None  # never hand the loader's own copy out: it must stay untouched
-    return _PRISTINE.pop((kind, model), None)
+    got = _PRISTINE.pop((kind, model), None)
+    if got is not None:
+        _TAKEN.append(got)
+    return got
