@@ -12,7 +12,8 @@ from storesep.parallel import pristine
 
 # Modules a release imports lazily: imported here, before the forks, so that no child pays for
 # them (~40 ms a release, as much as a third of one).
-WARM_IMPORTS = ("storesep.release.coupler", "storesep.studies.sweep", "storesep.models.cg", "fcl")
+WARM_IMPORTS = ("storesep.release.coupler", "storesep.studies.sweep", "storesep.models.cg", "fcl",
+                "storesep.clearance.minima", "storesep.release.outputs")
 
 
 def warm_up() -> None:
