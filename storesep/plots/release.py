@@ -53,8 +53,11 @@ def _separation_frame():
     for ax in (ax_top, ax_side):
         ax.set_aspect("equal", adjustable="datalim")
         ax.grid(alpha=0.3)
-    ax_top.set_title("top view")
-    ax_side.set_title("side view")
+    # At y = 1 given, not placed by matplotlib: its placement measures every y tick label at each
+    # draw (~18 ms a figure) to clear a y offset text, which sits at the axes' left end, far
+    # from these short centred titles; the title lands where it would anyway.
+    ax_top.set_title("top view", y=1.0)
+    ax_side.set_title("side view", y=1.0)
     ax_top.legend(loc="upper left", fontsize=8)
     return fig, (ax_top, ax_side), lines
 
