@@ -65,3 +65,32 @@ def test_separation_picture_draws_every_snapshot_of_both_bodies(res, tmp_path):
     assert breaks == n_lines * len(snaps)
     plt.close(fig)
     assert (tmp_path / "s.png").stat().st_size > 50_000
+
+
+@pytest.mark.parametrize("draw", ["time_history_figure", "release_figure"])
+def test_ticks_once_draws_the_same_picture_with_fewer_tick_computations(res, tmp_path, monkeypatch, draw):
+    from matplotlib.axis import Axis
+
+    from storesep.plots import tickmemo
+
+    assert tickmemo.AVAILABLE
+    calls = {"ticks": 0, "boxes": 0}
+    update, boxes = Axis._update_ticks, Axis._get_ticklabel_bboxes
+
+    def counted_update(self):
+        calls["ticks"] += 1
+        return update(self)
+
+    def counted_boxes(self, ticks, renderer):
+        calls["boxes"] += 1
+        return boxes(self, ticks, renderer)
+
+    monkeypatch.setattr(Axis, "_update_ticks", counted_update)
+    monkeypatch.setattr(Axis, "_get_ticklabel_bboxes", counted_boxes)
+    plt.close(getattr(figures, draw)(res, tmp_path / "memo.png"))  # the figures draw inside ticks_once
+    with_memo = dict(calls)
+    calls.update(ticks=0, boxes=0)
+    monkeypatch.setattr(figures, "ticks_once", lambda fig: __import__("contextlib").nullcontext())
+    plt.close(getattr(figures, draw)(res, tmp_path / "plain.png"))
+    assert np.array_equal(_pixels(tmp_path / "memo.png"), _pixels(tmp_path / "plain.png"))
+    assert with_memo["ticks"] < calls["ticks"] and with_memo["boxes"] < calls["boxes"]
