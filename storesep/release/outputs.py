@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import sys
 from pathlib import Path
 
 from storesep import __version__
@@ -63,6 +64,10 @@ def write_case(res: ReleaseResult, folder, figures: bool = True, acmi: bool = Fa
         from storesep.plots._mpl import plt
 
         for fn, name in ((release_figure, "separation.png"), (time_history_figure, "time_history.png")):
-            fig = fn(res, folder / name)
-            plt.close(fig)
+            try:
+                plt.close(fn(res, folder / name))
+            except Exception as exc:  # noqa: BLE001 - a picture that fails must not lose the case's results
+                # (seen once: matplotlib's FreeType glyph loading failing in a forked case); the
+                # report lists only the figures that exist.
+                print(f"storesep: {folder / name}: figure not drawn ({type(exc).__name__}: {exc})", file=sys.stderr)
     return s

@@ -94,3 +94,17 @@ def test_ticks_once_draws_the_same_picture_with_fewer_tick_computations(res, tmp
     plt.close(getattr(figures, draw)(res, tmp_path / "plain.png"))
     assert np.array_equal(_pixels(tmp_path / "memo.png"), _pixels(tmp_path / "plain.png"))
     assert with_memo["ticks"] < calls["ticks"] and with_memo["boxes"] < calls["boxes"]
+
+
+def test_a_figure_that_fails_loses_neither_the_case_nor_the_other_figure(res, tmp_path, monkeypatch, capsys):
+    from storesep.release.outputs import write_case
+
+    def broken(res, path):
+        raise RuntimeError("FT_Load_Glyph failed")
+
+    monkeypatch.setattr(figures, "release_figure", broken)
+    write_case(res, tmp_path, figures=True)
+    assert (tmp_path / "trajectory.csv").exists() and (tmp_path / "summary.json").exists()
+    assert (tmp_path / "time_history.png").exists() and not (tmp_path / "separation.png").exists()
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"storesep: {tmp_path / 'separation.png'}: figure not drawn (RuntimeError: FT_Load_Glyph failed)"]
