@@ -17,6 +17,7 @@ and python-fcl only.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import fcl
@@ -79,6 +80,8 @@ class Clearance:
         # coupler's loop: per-box numpy calls cost more than the FCL queries they serve).
         self._box_to_s = np.array([b.parent_to_box.T for b in self.store_boxes])
         self._box_c = np.array([b.center_ft for b in self.store_boxes])
+        self._box_r = np.array([float(np.linalg.norm(b.half_extent_ft)) for b in self.store_boxes])
+        self._placed_c = self._box_c.copy()  # the store boxes' centres as placed (aircraft axes, ft)
 
     @property
     def store_radius_ft(self) -> float:
@@ -109,9 +112,13 @@ class Clearance:
         a_to_s = np.asarray(a_to_s, float)
         self._cg = np.asarray(r_cg_a_ft, float)
         rotations = np.matmul(a_to_s.T, self._box_to_s)  # box axes -> aircraft axes, C-contiguous
-        translations = self._cg + self._box_c @ a_to_s
+        self._placed_c = translations = self._cg + self._box_c @ a_to_s
         for obj, rot, tr in zip(self._store_objs, rotations, translations):
             obj.setTransform(fcl.Transform(rot, tr))
+
+    def _pair_distance(self, i: int, j: int) -> float:
+        """Signed distance of store box j to part i at the placed pose (ft)."""
+        return float(fcl.distance(self._store_objs[j], self._part_objs[i], self._dreq, fcl.DistanceResult()))
 
     def part_distance(self, i: int) -> float:
         """Signed distance of the store (its nearest box) to part i at the placed pose."""
@@ -124,20 +131,39 @@ class Clearance:
                 best = d
         return float(best)
 
+    def box_bounds(self) -> np.ndarray:
+        """Lower bounds (ft) on the signed distance of each placed store box to each part, (parts,
+        store boxes): the box's centre to the part box less the box's radius; a centre inside the
+        part box gives minus (the radius plus the centre's depth inside), as moving the box that
+        far towards the nearest face clears it. Tighter than ``sphere_bounds``, which bounds the
+        whole store by one sphere about its CG."""
+        local = np.abs(np.einsum("pij,pbj->pbi", self._part_rot,
+                                 self._placed_c[None, :, :] - self._part_c[:, None, :]))
+        h = self._part_h[:, None, :]
+        outside = np.linalg.norm(np.maximum(local - h, 0.0), axis=2)
+        depth = np.min(h - local, axis=2)  # > 0 only for a centre inside the part box
+        return np.where(depth > 0.0, -depth, outside) - self._box_r
+
     def nearest(self, skip=()) -> PartDistance:
-        """The nearest part: exact distances, queried in the order of cheap lower bounds (CG to
-        part box, less the store's radius) and stopped once no unqueried part can be nearer."""
-        lower = self.sphere_bounds(self._cg)
-        best = PartDistance("", np.inf)
-        for i in np.argsort(lower):
-            if lower[i] >= best.distance_ft:
+        """The nearest part: exact distances, queried pair by pair (part, store box) in the order
+        of cheap lower bounds (``box_bounds``) and stopped once no unqueried pair can be nearer:
+        the same minimum as querying every box against every part."""
+        bounds = self.box_bounds()
+        n_boxes = bounds.shape[1]
+        flat = bounds.ravel()
+        lower = flat.tolist()
+        obj, store, req, distance, result = self._part_objs, self._store_objs, self._dreq, fcl.distance, fcl.DistanceResult
+        best, best_i = math.inf, -1
+        for pair in np.argsort(flat, kind="stable").tolist():
+            if lower[pair] >= best:
                 break
-            if self.parts[i].name in skip:
+            i, j = divmod(pair, n_boxes)
+            if skip and self.parts[i].name in skip:
                 continue
-            d = self.part_distance(int(i))
-            if d < best.distance_ft:
-                best = PartDistance(self.parts[i].name, d)
-        return best
+            d = float(distance(store[j], obj[i], req, result()))
+            if d < best:
+                best, best_i = d, i
+        return PartDistance(self.parts[best_i].name if best_i >= 0 else "", best)
 
     def contacts(self, skip=()) -> list[str]:
         """Parts the store box touches or penetrates."""

@@ -115,3 +115,38 @@ def test_skipped_part_is_not_counted():
 def test_safety_factor_scales_the_box():
     b = PYLON.scaled(1.2)
     assert np.allclose(b.half_extent_ft, PYLON.half_extent_ft * 1.2) and np.allclose(b.center_ft, PYLON.center_ft)
+
+
+def test_box_bounds_never_exceed_the_exact_distances_and_nearest_is_the_least_pair():
+    # Several parts and a store of several boxes, at random poses from far away to deep inside
+    # a part: each (part, store box) bound is at most FCL's signed distance of that pair, and
+    # nearest() (which skips pairs by those bounds) returns the least over every pair.
+    rng = np.random.default_rng(11)
+    parts = [Box(f"p{i}", rng.uniform(-6, 6, 3), rng.uniform(0.2, 3.0, 3),
+                 Rotation.from_rotvec(rng.normal(size=3)).as_matrix()) for i in range(8)]
+    store = [Box("body", np.array([0.3, 0.0, 0.0]), np.array([4.9, 0.4, 0.4])),
+             Box("fin_a", np.array([-3.5, 0.6, 0.6]), np.array([0.6, 0.5, 0.05]),
+                 Rotation.from_euler("x", 45, degrees=True).as_matrix()),
+             Box("fin_b", np.array([-3.5, -0.6, 0.6]), np.array([0.6, 0.5, 0.05]),
+                 Rotation.from_euler("x", -45, degrees=True).as_matrix())]
+    clr = Clearance(parts, store)
+    for _ in range(150):
+        r_cg = rng.uniform(-9, 9, 3)
+        a_to_s = Rotation.from_rotvec(rng.normal(size=3)).as_matrix()
+        clr.place_store(r_cg, a_to_s)
+        bounds = clr.box_bounds()
+        exact = np.array([[clr._pair_distance(i, j) for j in range(len(store))] for i in range(len(parts))])
+        assert np.all(bounds <= exact + 1e-9)
+        got = clr.nearest()
+        assert got.distance_ft == exact.min() and got.part == parts[int(np.argmin(exact.min(axis=1)))].name
+        skip = {parts[int(np.argmin(exact.min(axis=1)))].name}
+        kept = [i for i, p in enumerate(parts) if p.name not in skip]
+        assert clr.nearest(skip=skip).distance_ft == exact[kept].min()
+
+
+def test_box_bounds_hold_for_a_store_box_deep_inside_a_part():
+    big = Box("big", np.zeros(3), np.array([6.0, 6.0, 6.0]))
+    clr = Clearance([big], STORE)
+    clr.place_store(np.array([0.5, -0.3, 0.2]), np.eye(3))
+    bound = clr.box_bounds()[0, 0]
+    assert bound <= clr.part_distance(0) < -4.0  # penetration deeper than the box's radius
