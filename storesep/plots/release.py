@@ -14,7 +14,7 @@ from storesep.paths import AIRCRAFT_DIR
 from storesep.release.coupler import ReleaseResult
 from storesep.plots._mpl import plt
 from storesep.plots.png import save_png
-from storesep.plots.tickmemo import ticks_once
+from storesep.plots.drawmemo import once_per_draw
 
 SHOWN_PARTS = ("vertical_tail", "canopy", "ventral_fin_left", "ventral_fin_right")
 # Fixed margins (figure fractions): what tight_layout chose for the seed's cases (it varied by
@@ -96,7 +96,7 @@ def release_figure(res: ReleaseResult, path=None, scale=5.0, every_s=1.0):
                  f"at {m['min_miss_time_s'] or 0:.3f} s; aircraft and store drawn x{scale:g} every {every_s:g} s",
                  fontsize=10)
     if path is not None:
-        with ticks_once(fig):
+        with once_per_draw(fig):
             save_png(fig, path, dpi=100)
     return fig
 
@@ -180,7 +180,7 @@ def time_history_figure(res: ReleaseResult, path=None):
         ax.set_ylim(bottom=max(0.01, 0.5 * float(np.nanmin(np.where(miss > 0, miss, np.nan)))))
     fig.suptitle(f"{res.scenario.name}: {res.verdict}" + (f" ({res.reason})" if res.reason else ""), fontsize=10)
     if path is not None:
-        with ticks_once(fig):
+        with once_per_draw(fig):
             save_png(fig, path, dpi=100)
     return fig
 

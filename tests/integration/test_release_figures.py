@@ -68,12 +68,12 @@ def test_separation_picture_draws_every_snapshot_of_both_bodies(res, tmp_path):
 
 
 @pytest.mark.parametrize("draw", ["time_history_figure", "release_figure"])
-def test_ticks_once_draws_the_same_picture_with_fewer_tick_computations(res, tmp_path, monkeypatch, draw):
+def test_once_per_draw_draws_the_same_picture_with_fewer_tick_computations(res, tmp_path, monkeypatch, draw):
     from matplotlib.axis import Axis
 
-    from storesep.plots import tickmemo
+    from storesep.plots import drawmemo
 
-    assert tickmemo.AVAILABLE
+    assert drawmemo.AVAILABLE
     calls = {"ticks": 0, "boxes": 0}
     update, boxes = Axis._update_ticks, Axis._get_ticklabel_bboxes
 
@@ -87,10 +87,10 @@ def test_ticks_once_draws_the_same_picture_with_fewer_tick_computations(res, tmp
 
     monkeypatch.setattr(Axis, "_update_ticks", counted_update)
     monkeypatch.setattr(Axis, "_get_ticklabel_bboxes", counted_boxes)
-    plt.close(getattr(figures, draw)(res, tmp_path / "memo.png"))  # the figures draw inside ticks_once
+    plt.close(getattr(figures, draw)(res, tmp_path / "memo.png"))  # the figures draw inside once_per_draw
     with_memo = dict(calls)
     calls.update(ticks=0, boxes=0)
-    monkeypatch.setattr(figures, "ticks_once", lambda fig: __import__("contextlib").nullcontext())
+    monkeypatch.setattr(figures, "once_per_draw", lambda fig: __import__("contextlib").nullcontext())
     plt.close(getattr(figures, draw)(res, tmp_path / "plain.png"))
     assert np.array_equal(_pixels(tmp_path / "memo.png"), _pixels(tmp_path / "plain.png"))
     assert with_memo["ticks"] < calls["ticks"] and with_memo["boxes"] < calls["boxes"]

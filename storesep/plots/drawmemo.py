@@ -9,7 +9,7 @@ of them, and an axes with a title asks its y axis a third time; every text is la
 Measured on the seed cases' figures: these repeats were ~15 % of a forked case's figure time
 (benchmarks/README.md, issue 14).
 
-``ticks_once(fig)`` remembers the answers for the length of a ``with`` block, keyed on what
+``once_per_draw(fig)`` remembers the answers for the length of a ``with`` block, keyed on what
 they are computed from (ticks: the view interval, the axes' box in pixels, the dpi; boxes: the
 ticks and the renderer; a layout: the text and every property the layout reads): a repeat with
 the same key gets the first answer, anything else is computed anew. The pictures are
@@ -96,7 +96,7 @@ def _layouts_once():
 
 
 @contextmanager
-def ticks_once(fig):
+def once_per_draw(fig):
     """Within the block, each of ``fig``'s axes computes its ticks and tick label boxes once per
     distinct view (for one draw: once), and each text its layout once per distinct state."""
     if not AVAILABLE:
