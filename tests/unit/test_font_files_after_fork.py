@@ -1,0 +1,67 @@
+"""A forked process reads its font files through an offset of its own (storesep/plots/_mpl.py):
+two forked cases drawing at once otherwise move each other's offset between matplotlib's seek
+and read, and FreeType gets other bytes ("too many hints", "invalid outline")."""
+
+import os
+import sys
+
+import pytest
+
+pytest.importorskip("matplotlib")
+if not sys.platform.startswith("linux"):
+    pytest.skip("fork and /proc/self/fd: Linux", allow_module_level=True)
+
+from matplotlib import font_manager  # noqa: E402
+
+from storesep.plots import _mpl  # noqa: E402, F401  (registers the after-fork reopening)
+
+
+def _font_fds() -> dict[int, str]:
+    out = {}
+    for name in os.listdir("/proc/self/fd"):
+        try:
+            path = os.readlink(f"/proc/self/fd/{name}")
+        except OSError:
+            continue
+        if path.endswith(_mpl.FONT_SUFFIXES):
+            out[int(name)] = path
+    return out
+
+
+def _child_moves_offsets(fds) -> None:
+    """In a forked child: seek every font descriptor far away, report through the exit code."""
+    r, w = os.pipe()
+    pid = os.fork()
+    if pid == 0:
+        try:
+            for fd in fds:
+                os.lseek(fd, 4096, os.SEEK_SET)
+            os.write(w, b"k")
+        finally:
+            os._exit(0)
+    os.close(w)
+    assert os.read(r, 1) == b"k"
+    os.close(r)
+    assert os.waitpid(pid, 0)[1] == 0
+
+
+def test_a_forked_child_cannot_move_the_parents_font_offsets():
+    font = font_manager.get_font(font_manager.findfont("DejaVu Sans"))
+    font.set_text("storesep", 0.0)  # reads glyphs: the file is open
+    fds = _font_fds()
+    assert fds, "matplotlib keeps its font files open"
+    for fd in fds:
+        os.lseek(fd, 0, os.SEEK_SET)
+    _child_moves_offsets(fds)
+    assert all(os.lseek(fd, 0, os.SEEK_CUR) == 0 for fd in fds)
+
+
+
+def test_the_reopened_descriptor_reads_the_same_file():
+    font = font_manager.get_font(font_manager.findfont("DejaVu Sans"))
+    font.set_text("x", 0.0)
+    fds = _font_fds()
+    before = {fd: os.pread(fd, 64, 0) for fd in fds}
+    assert _mpl.private_font_files() == len(fds)
+    assert _font_fds() == fds and {fd: os.pread(fd, 64, 0) for fd in fds} == before
+    assert not any(os.get_inheritable(fd) for fd in fds)
