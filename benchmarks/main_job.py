@@ -42,6 +42,9 @@ def main(argv):
         pngs = sorted(out.rglob("*.png"))
         print(done.stdout.strip().splitlines()[0] if done.stdout.strip() else "(no output)")
         print(f"{len(pngs)} figures, {sum(p.stat().st_size for p in pngs) / 1e6:.1f} MB")
+        for line in done.stderr.splitlines():  # a figure that failed is reported, its case kept
+            if "figure not drawn" in line:
+                print(line)
         if keep is not None:
             shutil.rmtree(keep, ignore_errors=True)
             shutil.copytree(out, keep)
