@@ -197,7 +197,28 @@ def warm_up() -> None:
             _FRAMES[kind] = make()
             _FRAMES[kind][0].canvas.draw()
             _spare_ticks(_FRAMES[kind][0])
+    _warm_log_labels(_FRAMES["history"][0])
     _FRAMES_OWNER = os.getpid()
+
+
+# The log axis's tick labels are mathtext ("10^{-1}"), each parsed on first use (~10 ms); the
+# frame's draw parses only the empty axis's. The decades a miss distance spans (0.001-10,000 ft)
+# are parsed here, once, into the renderer's cache that the children inherit.
+_LOG_DECADES = range(-3, 5)
+
+
+def _warm_log_labels(fig) -> None:
+    renderer = fig.canvas.get_renderer()
+    for ax in fig.axes:
+        if ax.get_yscale() != "log":
+            continue
+        label = ax.yaxis.get_major_ticks()[0].label1
+        fmt = ax.yaxis.get_major_formatter()
+        for e in _LOG_DECADES:
+            text, ismath = label._preprocess_math(fmt(10.0 ** e))
+            if ismath:
+                renderer.mathtext_parser.parse(text, renderer.dpi, label.get_fontproperties(),
+                                               antialiased=label.get_antialiased())
 
 
 # Ticks beyond what an empty frame shows, made once in the parent: the most a seed case added
