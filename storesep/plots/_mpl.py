@@ -27,8 +27,9 @@ FONT_SUFFIXES = (".ttf", ".otf", ".ttc", ".afm", ".pfa", ".pfb")
 
 
 def private_font_files(fd_dir: str = "/proc/self/fd") -> int:
-    """Reopen every font file open in this process onto its own descriptor (a private offset);
-    returns how many. Where the descriptors cannot be listed (no /proc), nothing is done."""
+    """Reopen every font file open in this process onto its own descriptor: an offset of its
+    own, starting where the shared one was; returns how many. Where the descriptors cannot be
+    listed (no /proc), nothing is done."""
     try:
         names = os.listdir(fd_dir)
     except OSError:
@@ -47,8 +48,11 @@ def private_font_files(fd_dir: str = "/proc/self/fd") -> int:
         except OSError:
             continue
         try:
+            os.lseek(new, os.lseek(fd, 0, os.SEEK_CUR), os.SEEK_SET)
             os.dup2(new, fd, inheritable=False)
             done += 1
+        except OSError:
+            continue
         finally:
             os.close(new)
     return done

@@ -62,6 +62,8 @@ def test_the_reopened_descriptor_reads_the_same_file():
     font.set_text("x", 0.0)
     fds = _font_fds()
     before = {fd: os.pread(fd, 64, 0) for fd in fds}
+    offsets = {fd: os.lseek(fd, 100 + fd, os.SEEK_SET) for fd in fds}
     assert _mpl.private_font_files() == len(fds)
+    assert {fd: os.lseek(fd, 0, os.SEEK_CUR) for fd in fds} == offsets  # where they were
     assert _font_fds() == fds and {fd: os.pread(fd, 64, 0) for fd in fds} == before
     assert not any(os.get_inheritable(fd) for fd in fds)
