@@ -17,7 +17,7 @@ _PRISTINE: dict[str, tuple] = {}
 _OWNER_PID = None
 # Models handed out in a forked child, kept referenced until the child ends: a child leaves by
 # os._exit (storesep/parallel/forking.py), so nothing needs them freed, and tearing down the two
-# FDMs when the release lets go of them costs ~7 ms of a ~95 ms Monte Carlo release.
+# FDMs when the release lets go of them costs ~5 ms of a ~93 ms Monte Carlo release.
 _TAKEN: list = []
 
 
