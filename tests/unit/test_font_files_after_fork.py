@@ -11,7 +11,7 @@ pytest.importorskip("matplotlib")
 if not sys.platform.startswith("linux"):
     pytest.skip("fork and /proc/self/fd: Linux", allow_module_level=True)
 
-from matplotlib import font_manager  # noqa: E402
+from matplotlib import font_manager, ft2font  # noqa: E402
 
 from storesep.plots import _mpl  # noqa: E402, F401  (registers the after-fork reopening)
 
@@ -28,33 +28,44 @@ def _font_fds() -> dict[int, str]:
     return out
 
 
-def _child_moves_offsets(fds) -> None:
-    """In a forked child: seek every font descriptor far away, report through the exit code."""
+def _child_moves_offsets(fds) -> int:
+    """In a forked child: seek every font descriptor still open there far away; returns how
+    many it moved. (matplotlib's own after-fork hook drops its font cache, which closes the
+    fonts nothing else holds: those descriptors are gone in the child.)"""
     r, w = os.pipe()
     pid = os.fork()
     if pid == 0:
         try:
+            moved = 0
             for fd in fds:
-                os.lseek(fd, 4096, os.SEEK_SET)
-            os.write(w, b"k")
+                try:
+                    os.lseek(fd, 4096, os.SEEK_SET)
+                    moved += 1
+                except OSError:
+                    pass
+            os.write(w, str(moved).encode())
         finally:
             os._exit(0)
     os.close(w)
-    assert os.read(r, 1) == b"k"
+    got = os.read(r, 16)
     os.close(r)
-    assert os.waitpid(pid, 0)[1] == 0
+    assert os.waitpid(pid, 0)[1] == 0 and got, "the child did not report"
+    return int(got)
 
 
 def test_a_forked_child_cannot_move_the_parents_font_offsets():
-    font = font_manager.get_font(font_manager.findfont("DejaVu Sans"))
-    font.set_text("storesep", 0.0)  # reads glyphs: the file is open
-    fds = _font_fds()
-    assert fds, "matplotlib keeps its font files open"
+    # A font of this test's own (not matplotlib's cached ones, which its after-fork hook may
+    # close in the child): its descriptor is inherited open, as a parsed text's fonts are.
+    before = set(_font_fds())
+    own = ft2font.FT2Font(font_manager.findfont("DejaVu Sans"))
+    own.set_text("storesep", 0.0)  # reads glyphs from the file
+    fds = {fd: path for fd, path in _font_fds().items() if fd not in before}
+    assert fds, "an FT2Font keeps its font file open"
     for fd in fds:
         os.lseek(fd, 0, os.SEEK_SET)
-    _child_moves_offsets(fds)
+    assert _child_moves_offsets(fds) == len(fds)
     assert all(os.lseek(fd, 0, os.SEEK_CUR) == 0 for fd in fds)
-
+    del own
 
 
 def test_the_reopened_descriptor_reads_the_same_file():
