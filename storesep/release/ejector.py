@@ -30,7 +30,6 @@ from pathlib import Path
 import numpy as np
 
 from storesep.errors import InputError
-from storesep.frames import skew
 from storesep.models.feet import EJECTOR_FEET, Foot
 
 try:
@@ -357,23 +356,29 @@ def foot_travel(d, c_to_b9, w_rel_b, arm_b, s_cg, sd_cg):
     return s_cg + (d[0] * u0 + d[1] * u1 + d[2] * u2), sd_cg + (d[0] * y0 + d[1] * y1 + d[2] * y2)
 
 
-def rack_direction_b(c_to_b9, w_rel_b, tau_s, d):
-    """The rack axis d (carrier axes) in store axes after tau at constant relative rate:
-    predicted_c_to_b(...) @ d in plain floats (_kernel.c's ejector_step repeats them)."""
-    m = c_to_b9
+def predicted_c_to_b9(c_to_b9, w_rel_b, tau_s) -> tuple:
+    """The carrier-to-store matrix (row-major, 9 floats) after tau at constant relative rate
+    (Rodrigues), in plain floats (_kernel.c's ejector_step repeats them)."""
+    m = tuple(c_to_b9)
     w0, w1, w2 = w_rel_b
     n = math.sqrt(w0 * w0 + w1 * w1 + w2 * w2)
     angle = n * tau_s
-    if not angle < 1e-12:
-        k0, k1, k2 = w0 / n, w1 / n, w2 / n
-        sa, ca = math.sin(angle), 1.0 - math.cos(angle)
-        # (I - sin K) + (1 - cos) K K with K = skew(k), the products in numpy's order of terms.
-        kx = (0.0, -k2, k1, k2, 0.0, -k0, -k1, k0, 0.0)
-        rot = tuple(((1.0 if i == j else 0.0) - sa * kx[3 * i + j])
-                    + ca * (kx[3 * i] * kx[j] + kx[3 * i + 1] * kx[3 + j] + kx[3 * i + 2] * kx[6 + j])
-                    for i in range(3) for j in range(3))
-        m = tuple(rot[3 * i] * m[j] + rot[3 * i + 1] * m[3 + j] + rot[3 * i + 2] * m[6 + j]
-                  for i in range(3) for j in range(3))
+    if angle < 1e-12:
+        return m
+    k0, k1, k2 = w0 / n, w1 / n, w2 / n
+    sa, ca = math.sin(angle), 1.0 - math.cos(angle)
+    # (I - sin K) + (1 - cos) K K with K = skew(k), the products in numpy's order of terms.
+    kx = (0.0, -k2, k1, k2, 0.0, -k0, -k1, k0, 0.0)
+    rot = tuple(((1.0 if i == j else 0.0) - sa * kx[3 * i + j])
+                + ca * (kx[3 * i] * kx[j] + kx[3 * i + 1] * kx[3 + j] + kx[3 * i + 2] * kx[6 + j])
+                for i in range(3) for j in range(3))
+    return tuple(rot[3 * i] * m[j] + rot[3 * i + 1] * m[3 + j] + rot[3 * i + 2] * m[6 + j]
+                 for i in range(3) for j in range(3))
+
+
+def rack_direction_b(c_to_b9, w_rel_b, tau_s, d):
+    """The rack axis d (carrier axes) in store axes after tau at constant relative rate."""
+    m = predicted_c_to_b9(c_to_b9, w_rel_b, tau_s)
     return (m[0] * d[0] + m[1] * d[1] + m[2] * d[2], m[3] * d[0] + m[4] * d[1] + m[5] * d[2],
             m[6] * d[0] + m[7] * d[1] + m[8] * d[2])
 
@@ -396,13 +401,9 @@ def quadratic_roots(a: float, b: float, c: float) -> tuple:
 
 
 def predicted_c_to_b(c_to_b: np.ndarray, w_rel_b: np.ndarray, tau_s: float) -> np.ndarray:
-    """Carrier-to-store matrix after tau at constant relative rate (Rodrigues)."""
-    angle = np.linalg.norm(w_rel_b) * tau_s
-    if angle < 1e-12:
-        return c_to_b
-    k = skew(w_rel_b / np.linalg.norm(w_rel_b))
-    rot = np.eye(3) - np.sin(angle) * k + (1.0 - np.cos(angle)) * (k @ k)  # frame rotation
-    return rot @ c_to_b
+    """Carrier-to-store matrix after tau at constant relative rate (``predicted_c_to_b9``)."""
+    m = predicted_c_to_b9(np.asarray(c_to_b, float).ravel().tolist(), tuple(np.asarray(w_rel_b, float).tolist()), tau_s)
+    return np.array(m).reshape(3, 3)
 
 
 def write_to_fdm(props, ejectors: Ejectors, forces_lbf: np.ndarray, direction_b: np.ndarray) -> None:
