@@ -712,7 +712,7 @@ rack_direction_b(const double *c_to_b, const double *w, double tau, const double
     memcpy(m, c_to_b, sizeof m);
     double n = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
     double angle = n * tau;
-    if (!(angle < 1e-12)) {
+    if (!(fabs(angle) < 1e-12)) {
         double k0 = w[0] / n, k1 = w[1] / n, k2 = w[2] / n;
         double sa = sin(angle), ca = 1.0 - cos(angle);
         double kx[9] = {0.0, -k2, k1, k2, 0.0, -k0, -k1, k0, 0.0}, rot[9];

@@ -363,7 +363,7 @@ def predicted_c_to_b9(c_to_b9, w_rel_b, tau_s) -> tuple:
     w0, w1, w2 = w_rel_b
     n = math.sqrt(w0 * w0 + w1 * w1 + w2 * w2)
     angle = n * tau_s
-    if angle < 1e-12:
+    if abs(angle) < 1e-12:  # either way in time: the cut-off pose is predicted backwards
         return m
     k0, k1, k2 = w0 / n, w1 / n, w2 / n
     sa, ca = math.sin(angle), 1.0 - math.cos(angle)
