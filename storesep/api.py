@@ -10,10 +10,12 @@ what was expected; a case that cannot be flown (the trim fails) raises :class:`s
 from __future__ import annotations
 
 import os
+from pathlib import Path
 from dataclasses import dataclass
 from types import MappingProxyType
 from typing import TYPE_CHECKING, Mapping
 
+from storesep import defaults
 from storesep.errors import InputError
 
 if TYPE_CHECKING:  # the annotations only; importing these loads JSBSim
@@ -90,7 +92,10 @@ def _sweep_cases(cases) -> list[dict]:
         lists = [k for k, v in case.items() if isinstance(v, list)]
         if lists:
             raise InputError(src, f"{where}: {lists} are lists: one case per dict (a matrix TOML expands lists)")
-        out.append(DEFAULTS | {k: check_value(src, where, k, v) for k, v in case.items()})
+        checked = {k: check_value(src, where, k, v) for k, v in case.items()}
+        if checked.get("grid"):
+            checked["grid"] = str(Path(checked["grid"]).resolve())  # relative to the working folder
+        out.append(DEFAULTS | checked)
     names = [c["name"] for c in out]
     if not out or len(set(names)) != len(names):
         raise InputError(src, "expected at least one case, each with its own name" + (f", got {names}" if out else ""))
@@ -121,7 +126,7 @@ def run_sweep(cases, out_dir, workers: int = 2, figures: bool = False, progress:
 
 
 def trim(mach: float, altitude_ft: float, maneuver: str = "level", gamma_deg: float | None = None,
-         nz: float | None = None, phi_deg: float | None = None, aircraft: str = "f16") -> TrimResult:
+         nz: float | None = None, phi_deg: float | None = None, aircraft: str = defaults.CARRIER) -> TrimResult:
     """Trim ``aircraft`` (a model under aircraft/) at Mach ``mach`` and ``altitude_ft`` (ft above sea
     level) in ``maneuver``: "level", "climb"/"descent" (``gamma_deg``, flight-path angle, deg,
     > 0 / < 0), "pullup" (``nz``, normal load factor, g; ``gamma_deg`` optional) or "turn"
@@ -131,7 +136,7 @@ def trim(mach: float, altitude_ft: float, maneuver: str = "level", gamma_deg: fl
     angles in deg (``alpha_deg``, ``theta_deg``, ``elevator_deg``, ...), ``throttle`` 0-1,
     ``thrust_lbf``, ``nz`` g, rates rad/s, residual accelerations ft/s^2 and rad/s^2;
     ``as_dict()`` the JSON of ``storesep trim --json``; ``fdm`` the trimmed JSBSim FDM."""
-    from storesep.studies.cases import check_value, scenario_from_case
+    from storesep.studies.cases import check_value, trim_condition
     from storesep.trimming.solve import trim_aircraft
 
     src = "storesep.trim"
@@ -144,5 +149,5 @@ def trim(mach: float, altitude_ft: float, maneuver: str = "level", gamma_deg: fl
     # The sweep's mapping from a manoeuvre to a trim condition (and its checks), not a second one.
     case = {"name": src, "mach": mach, "altitude_ft": altitude_ft, "maneuver": maneuver, **given}
     case = {k: check_value(src, "arguments", k, v) for k, v in case.items() if v is not None}
-    condition = scenario_from_case(case, aircraft=aircraft).trim
+    condition = trim_condition(case)
     return trim_aircraft(aircraft, condition)

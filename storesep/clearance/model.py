@@ -19,7 +19,7 @@ from storesep.errors import InputError
 from storesep.io.tomlfile import read_toml
 from storesep.frames import euler321_to_dcm, structural_in_to_body_ft
 from storesep.models.geometry import CarrierGeometry, Panel
-from storesep.paths import AIRCRAFT_DIR
+from storesep.models.library import model_dir
 from storesep.units import IN_PER_FT
 
 
@@ -81,7 +81,7 @@ def _panel_strips(geom, panel: Panel, side: str, n: int, half_thickness: float, 
 
 def store_boxes(store_model: str, cg_x_in: float) -> list[Box]:
     """The store's boxes in store body axes about the CG (``cg_x_in`` read from JSBSim)."""
-    path = AIRCRAFT_DIR / store_model / "clearance.toml"
+    path = model_dir(store_model) / "clearance.toml"
     doc = read_toml(path, "clearance")
     boxes = doc.get("box")
     if not isinstance(boxes, list) or not boxes:
@@ -103,7 +103,7 @@ def store_boxes(store_model: str, cg_x_in: float) -> list[Box]:
 
 
 def load_clearance(carrier: str, store_model: str, store_cg_x_in: float, geom: CarrierGeometry) -> ClearanceConfig:
-    path = AIRCRAFT_DIR / carrier / "clearance.toml"
+    path = model_dir(carrier) / "clearance.toml"
     doc = read_toml(path, "clearance")
     safety = doc.get("safety", {})
     part_f = _num(path, safety, "part_factor", "safety", 1.0, positive=True)

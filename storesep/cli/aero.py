@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+from storesep import defaults
 from storesep.cli import args as argtypes
 from storesep.coefficients import COEFFICIENTS
 
@@ -22,15 +23,20 @@ def register(subparsers) -> None:
     for axis, what in (("x", "forward"), ("y", "right"), ("z", "down")):
         p.add_argument(f"--{axis}-ft", type=argtypes.finite, default=0.0,
                        help=f"store CG from carriage, aircraft body axes ({what}), ft (default 0)")
+    p.add_argument("--station", default=defaults.STATION, help=f"station of the carrier (default {defaults.STATION})")
+    p.add_argument("--aircraft", default=defaults.CARRIER, help=f"carrier model (default {defaults.CARRIER})")
+    p.add_argument("--store", default=defaults.STORE, help=f"store model (default {defaults.STORE})")
+    p.add_argument("--grid", default="", help="grid database folder (default: the station's own)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=_aero)
 
 
 def _aero(args) -> int:
-    from storesep.grid.pose import check_pose, evaluate
+    from storesep.grid.pose import check_pose, evaluate, store_model
 
     check_pose(args.mach, args.alpha_deg, args.beta_deg)  # before the model loads
-    r = evaluate(args.mach, args.aoa_deg, args.alpha_deg, args.beta_deg, args.x_ft, args.y_ft, args.z_ft)
+    model = store_model(args.aircraft, args.station, args.store, args.grid)
+    r = evaluate(args.mach, args.aoa_deg, args.alpha_deg, args.beta_deg, args.x_ft, args.y_ft, args.z_ft, model)
     if args.json:
         print(json.dumps({"totals": r.totals, "isolated": r.isolated, "increment": r.increment, "fade": r.fade,
                           "outside_ft": r.outside_ft, "outside_grid": r.outside_grid}))

@@ -20,10 +20,14 @@ def register(subparsers) -> None:
     c.add_argument("path", help="database folder data/grids/<name>/ (or its grid.csv)")
     c.set_defaults(func=_check)
 
-    b = sub.add_parser("build", help="write the store's Systems/grid_aero.xml from a database")
+    b = sub.add_parser("build", help="write a database's JSBSim tables (a store's Systems/grid_aero.xml) where you say",
+                       description="Write the JSBSim system file of a database's tables. Runs do not need this: "
+                       "each case builds the tables of its own database into a cache on first use.")
     b.add_argument("path", help="database folder data/grids/<name>/")
-    b.add_argument("--output", default=None,
-                   help="system file to write (default aircraft/eglin_store/Systems/grid_aero.xml)")
+    b.add_argument("--output", required=True, help="system file to write (.../Systems/grid_aero.xml)")
+    b.add_argument("--store-xml", default=None,
+                   help="the store XML whose reference area and length the tables are scaled to (default: "
+                        "the XML of the model folder OUTPUT is in)")
     b.set_defaults(func=_build)
 
     g = sub.add_parser("generate", help="regenerate a database from the engineering flow-field model")
@@ -72,15 +76,15 @@ def _check(args) -> int:
 
 
 def _build(args) -> int:
-    from storesep.grid.build import DEFAULT_OUTPUT, build
+    from storesep.grid.build import build
     from storesep.grid.format import load_database
 
-    output = Path(args.output) if args.output else DEFAULT_OUTPUT
+    output = Path(args.output)
     if output.is_dir() or output.suffix != ".xml":
         raise InputError(output, "--output names the system file to write (.../Systems/grid_aero.xml), not a folder")
     check_folder_target(output.parent, "--output's folder")
     db = load_database(args.path)
-    out = build(db, output)
+    out = build(db, output, args.store_xml)
     print(f"wrote {out} from {db.name} ({db.n_points()} points)")
     return 0
 

@@ -35,6 +35,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     parser = Parser(prog="storesep", description="Store-separation analysis on JSBSim models.")
     parser.add_argument("--version", action="version", version=f"storesep {__version__}")
+    parser.add_argument("--models", action="append", default=[], metavar="DIR",
+                        help="a folder of your model folders (<name>/<name>.xml) and grid databases (grids/<name>/), "
+                             "searched before $STORESEP_MODELS and the built-in ones; repeatable")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
     for name in COMMAND_MODULES:
@@ -46,6 +49,9 @@ def main(argv=None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
+        from storesep.models.library import set_user_dirs
+
+        set_user_dirs(args.models)
         return int(args.func(args) or 0)
     except InputError as exc:
         print(f"storesep {args.command}: error: {exc}", file=sys.stderr)

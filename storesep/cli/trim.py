@@ -7,6 +7,7 @@ import sys
 import time
 from pathlib import Path
 
+from storesep import defaults
 from storesep.errors import InputError
 
 SHOWN = ("solver", "maneuver", "mach", "vt_fps", "altitude_ft", "gamma_deg", "xcg_cbar", "alpha_deg", "beta_deg",
@@ -22,7 +23,8 @@ def register(subparsers) -> None:
         "trim", help="trim the aircraft: one condition, or --matrix seed",
         description="Trim with JSBSim's trim (least squares on the same model when it fails or leaves residuals); "
                     "status trimmed, instantaneous (a pull-up/turn the engine cannot sustain) or failed.")
-    p.add_argument("--aircraft", default="f16", help="model under aircraft/ (default f16; f16_lofi the S&L twin)")
+    p.add_argument("--aircraft", default=defaults.CARRIER, help=f"carrier model on the model search path (default {defaults.CARRIER}; "
+                   f"{defaults.SL_CARRIER} the S&L twin)")
     speed = p.add_mutually_exclusive_group()
     speed.add_argument("--mach", type=argtypes.finite, help="Mach number")
     speed.add_argument("--vt-fps", type=argtypes.finite, help="true airspeed, ft/s")

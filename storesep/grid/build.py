@@ -37,10 +37,9 @@ import numpy as np
 
 from storesep import __version__
 from storesep.coefficients import MOMENTS
-from storesep.paths import AIRCRAFT_DIR, PROJECT_ROOT
+from storesep.paths import PROJECT_ROOT
 from storesep.grid.format import COEFFICIENTS, DIMENSIONS, GridDatabase
 
-DEFAULT_OUTPUT = AIRCRAFT_DIR / "eglin_store" / "Systems" / "grid_aero.xml"
 
 # The property each grid dimension is looked up at.
 INPUT_PROPERTY = {
@@ -242,9 +241,9 @@ def reference_scale(db: GridDatabase, store_xml: Path | None) -> dict[str, float
     All 1 when the store XML is not found beside the output (then the database's references are used as they are)."""
     if store_xml is None or not Path(store_xml).is_file():
         return {c: 1.0 for c in COEFFICIENTS}
-    from storesep.grid.storeloads import _store_xml_numbers
+    from storesep.grid.storeloads import store_xml_numbers
 
-    xml = _store_xml_numbers(Path(store_xml).parent)
+    xml = store_xml_numbers(store_xml)
     ref = db.meta["reference"]
     f_area = float(ref["area_ft2"]) / xml["s_ref_ft2"]
     f_len = float(ref["length_ft"]) / xml["l_ref_ft"]
@@ -361,12 +360,14 @@ def grid_xml(db: GridDatabase, scale: dict[str, float] | None = None) -> str:
     return "\n".join(header + body + ["</system>", ""])
 
 
-def build(db: GridDatabase, output=DEFAULT_OUTPUT) -> Path:
-    """Write the system file for ``db``; returns its path. A database on another reference area or
-    length than the store XML's (Systems/../eglin_store.xml) is rescaled to it."""
+def build(db: GridDatabase, output, store_xml=None) -> Path:
+    """Write the system file for ``db`` to ``output``; returns its path. A database on another
+    reference area or length than the store XML's is rescaled to it: ``store_xml``, else the XML of
+    the model folder the output is in (``<store>/Systems/grid_aero.xml`` -> ``<store>/<store>.xml``)."""
     output = Path(output)
     output.parent.mkdir(parents=True, exist_ok=True)
-    scale = reference_scale(db, output.parent.parent / "eglin_store.xml")
+    folder = output.parent.parent
+    scale = reference_scale(db, Path(store_xml) if store_xml else folder / f"{folder.name}.xml")
     tmp = output.with_suffix(".xml.tmp")
     tmp.write_text(grid_xml(db, scale), encoding="utf-8")
     tmp.replace(output)  # atomic: a running FDM load never sees half a file

@@ -20,12 +20,13 @@ import numpy as np
 
 from storesep.frames import dcm_to_euler321, euler321_to_dcm_many
 from storesep.models.geometry import load_geometry
+from storesep.defaults import EGLIN_WING
 from storesep.paths import AIRCRAFT_DIR, reference_data
 from storesep.grid.flowfield import AircraftField
 from storesep.grid.generate import pose_coefficients
 from storesep.grid.storeloads import StoreLoads
 
-GEOMETRY = AIRCRAFT_DIR / "eglin_wing" / "geometry.toml"
+GEOMETRY = AIRCRAFT_DIR / EGLIN_WING / "geometry.toml"
 MACH = 0.95
 AOA_DEG = 0.0
 V_FPS = 961.16  # data/reference/eglin/freestream_isa_26000ft.csv, M 0.95 at 26,000 ft
@@ -104,11 +105,9 @@ def fly(station: str = "pylon_left", t_end_s: float = 0.5, dt_s: float = 0.0005)
     axis (carrier z) until the CG has travelled the stroke, aero from the model at every stage
     (quasi-steady, with the store's motion through the air) plus the store XML's damping.
     Mass, inertia, feet, stroke and damping derivatives are read back from the store's JSBSim model."""
-    from storesep.models.fdm import new_fdm, Props  # the store's numbers live in its XML
-    from storesep.models.store import STORE_MODEL, ejector_feet, mass_properties, reference_area_ft2, reference_length_ft
+    from storesep.models.store import ejector_feet, load_store, mass_properties, reference_area_ft2, reference_length_ft
 
-    fdm = new_fdm(STORE_MODEL)
-    props = Props(fdm)
+    fdm, props = load_store()  # the store's numbers live in its XML
     props["ic/h-sl-ft"] = 26000.0
     props["ic/mach"] = MACH
     fdm.run_ic()

@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from storesep import __version__
+from storesep.defaults import STORE
 from storesep.models.geometry import DEFAULT_GEOMETRY, load_geometry
 from storesep.paths import AIRCRAFT_DIR, DATA_DIR, PROJECT_ROOT, reference_data
 from storesep.grid import isolated
@@ -78,7 +79,7 @@ def input_files(geometry=DEFAULT_GEOMETRY) -> dict[str, str]:
     return {
         "geometry": _input_record(geometry),
         "isolated_data": _input_record(reference_data(*isolated.RAW_FILE)),
-        "store_xml": _input_record(AIRCRAFT_DIR / "eglin_store" / "eglin_store.xml"),
+        "store_xml": _input_record(AIRCRAFT_DIR / STORE / f"{STORE}.xml"),
     }
 
 
@@ -156,8 +157,9 @@ def metadata(name: str, prov: dict) -> dict:
               "- model in uniform flow)")
     return {
         "database": {
-            "name": name, "format_version": FORMAT_VERSION, "carrier": "F-16 (aircraft/f16/geometry.toml)",
-            "station": station, "store": "eglin_store", "source": method,
+            # The carrier's model name: the folder its geometry file lives in (input_geometry).
+            "name": name, "format_version": FORMAT_VERSION, "carrier": Path(prov["geometry"].split(" sha256:")[0]).parent.name,
+            "station": station, "store": STORE, "source": method,
             "generated_by": f"storesep {__version__} grid generate", "generated": stamp,
             "breakpoints_from": "seed document Table 4.1, extended (storesep.grid.generate.DEFAULT_BREAKPOINTS)",
             **{f"input_{k}": str(v) for k, v in prov.items()},

@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from storesep import defaults
 from storesep.coefficients import COEFFICIENTS
 from storesep.errors import InputError
 from storesep.grid.build import DISTANCE_PROPERTY, FADE_PROPERTY, INPUT_PROPERTY, OUTSIDE_PROPERTY, increment_property
@@ -42,12 +43,15 @@ def check_pose(mach: float, alpha_deg: float, beta_deg: float) -> None:
         raise InputError("--beta-deg", f"{beta_deg:g}: expected -90 to 90 (the store's aerodynamic beta)")
 
 
-def store_model():
-    """A store FDM (aircraft/eglin_store as it is) and its property access."""
+def store_model(carrier: str = defaults.CARRIER, station: str = defaults.STATION, store: str = defaults.STORE,
+                grid: str = ""):
+    """A store FDM flying the grid database of (carrier, station, store) (``grid``: a database folder,
+    default the station's own) and its property access."""
+    from storesep.models.configuration import choose_grid, grid_tables
     from storesep.models.store import load_store
 
-    fdm, props = load_store()
-    return fdm, props
+    tables = grid_tables(choose_grid(carrier, str(station), store, grid, "--grid" if grid else "--station"), store)
+    return load_store(store, tables_dir=tables)
 
 
 def evaluate(mach: float, aoa_deg: float, alpha_deg: float, beta_deg: float, x_ft: float, y_ft: float,

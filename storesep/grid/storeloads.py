@@ -39,9 +39,11 @@ import math
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 
+from storesep.defaults import STORE
 from storesep.errors import InputError
 from storesep.paths import AIRCRAFT_DIR, reference_data
 from storesep.units import IN_PER_FT
@@ -84,9 +86,9 @@ class StoreShape:
         return self.fin_root_le_ft + y_mac * tan_le + 0.25 * mac, self.fin_body_radius_ft + y_mac
 
 
-def _store_xml_numbers(model_dir=AIRCRAFT_DIR / "eglin_store") -> dict[str, float]:
-    """CG and reference area/length from the store's JSBSim XML (numbers live once, there)."""
-    path = model_dir / "eglin_store.xml"
+def store_xml_numbers(path=AIRCRAFT_DIR / STORE / f"{STORE}.xml") -> dict[str, float]:
+    """CG and reference area/length from a store's JSBSim XML (numbers live once, there)."""
+    path = Path(path)
     try:
         root = ET.parse(path).getroot()
         cg = root.find("mass_balance/location[@name='CG']")
@@ -99,6 +101,12 @@ def _store_xml_numbers(model_dir=AIRCRAFT_DIR / "eglin_store") -> dict[str, floa
     except (OSError, ET.ParseError, AttributeError, KeyError, ValueError) as exc:
         raise InputError(path, f"cannot read CG/wingarea/chord ({exc.__class__.__name__})") from None
     return {"cg_x_ft": cg_x, "s_ref_ft2": area, "l_ref_ft": chord}
+
+
+def store_reference(path) -> dict[str, float]:
+    """The reference area (ft^2) and length (ft) of a store's JSBSim XML."""
+    xml = store_xml_numbers(path)
+    return {"s_ref_ft2": xml["s_ref_ft2"], "l_ref_ft": xml["l_ref_ft"]}
 
 
 @lru_cache(maxsize=1)
@@ -117,7 +125,7 @@ def eglin_shape(n_stations: int = 60) -> StoreShape:
         raise InputError(exc.filename, "store geometry not found under data/reference/eglin") from None
     length = float(xs[-1])
     edges = np.linspace(0.0, length, n_stations + 1)
-    xml = _store_xml_numbers()
+    xml = store_xml_numbers()
     root_le = params["fin_root_LE_from_nose"]
     return StoreShape(edges, np.interp(edges, xs, rs), length, xml["cg_x_ft"], xml["s_ref_ft2"], xml["l_ref_ft"],
                       root_le, params["fin_TE_from_nose"], params["fin_tip_LE_from_nose"],

@@ -6,7 +6,10 @@ project makes goes through ``Props`` so that a mistyped name is an error, not a 
 
 from __future__ import annotations
 
+import contextlib
 import os
+import sys
+from pathlib import Path
 
 os.environ.setdefault("JSBSIM_DEBUG", "0")  # the debug level is process-wide; set before loading
 
@@ -21,25 +24,52 @@ warnings.filterwarnings("ignore", message="the matrix subclass", category=Pendin
 
 from storesep.errors import InputError  # noqa: E402
 from storesep.frames import structural_in_to_body_ft  # noqa: E402
-from storesep.paths import PROJECT_ROOT  # noqa: E402
+from storesep.models.library import model_dir  # noqa: E402
 
 jsbsim.FGJSBBase().debug_lvl = 0
 
 
-def new_fdm(model: str, root=PROJECT_ROOT, dt_s: float | None = None, planet=None) -> jsbsim.FGFDMExec:
-    """Load ``aircraft/<model>/<model>.xml`` from the project root, quietly.
+@contextlib.contextmanager
+def stdout_to_stderr():
+    """What JSBSim prints to the C stdout while loading (warnings about a user's tables, banners)
+    goes to stderr: stdout is the command's own (its --json, its CSV)."""
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        os.dup2(2, 1)
+        yield
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+
+
+def new_fdm(model: str, root=None, dt_s: float | None = None, planet=None, systems_dir=None) -> jsbsim.FGFDMExec:
+    """Load model ``model`` quietly: the folder of that name on the model search path
+    (storesep/models/library.py), or, with ``root``, ``root/aircraft/<model>`` (JSBSim's own tree).
 
     ``planet`` is an optional planet XML path (e.g. a flat, non-rotating earth) loaded before
-    the model.
+    the model; ``systems_dir`` a folder searched for the model's ``<system file=...>`` after the
+    model's own Systems/ (the grid tables' cache, storesep/grid/cache.py).
     """
-    fdm = jsbsim.FGFDMExec(str(root))
-    fdm.set_debug_level(0)
-    fdm.disable_output()
-    if planet is not None:
-        if not fdm.load_planet(str(planet), False):
+    if root is None:
+        folder = model_dir(model)
+        root = folder.parent
+        aircraft_path = folder.parent
+    else:
+        root = Path(root)
+        aircraft_path = root / "aircraft"
+        folder = aircraft_path / model
+    with stdout_to_stderr():
+        fdm = jsbsim.FGFDMExec(str(root))
+        fdm.set_debug_level(0)
+        fdm.disable_output()
+        fdm.set_aircraft_path(str(aircraft_path))
+        if systems_dir is not None:
+            fdm.set_systems_path(str(systems_dir))
+        if planet is not None and not fdm.load_planet(str(planet), False):
             raise InputError(planet, "JSBSim could not load this planet file")
-    if not fdm.load_model(model):
-        raise InputError(root / "aircraft" / model, f"JSBSim could not load aircraft '{model}'")
+        if not fdm.load_model(model):
+            raise InputError(folder, f"JSBSim could not load aircraft '{model}' (its messages are above)")
     if dt_s is not None:
         fdm.set_dt(dt_s)
     return fdm

@@ -18,9 +18,11 @@ import numpy as np
 from storesep.errors import InputError
 from storesep.io.tomlfile import read_toml
 from storesep.frames import STRUCTURAL_TO_BODY
+from storesep.defaults import CARRIER
 from storesep.paths import AIRCRAFT_DIR
 
-DEFAULT_GEOMETRY = AIRCRAFT_DIR / "f16" / "geometry.toml"
+# The built-in default carrier's (the flow-field generator's and the figures' default).
+DEFAULT_GEOMETRY = AIRCRAFT_DIR / CARRIER / "geometry.toml"
 
 
 @dataclass(frozen=True)
@@ -110,10 +112,30 @@ class CarrierGeometry:
                                         f"(known: {', '.join(sorted(self.stations))})")
         return self.stations[name]
 
+    def mirror_station(self, name: str) -> str | None:
+        """The station that is ``name``'s exact reflection in the aircraft's x-z plane (y, and the
+        rack axis's y, negated; everything else equal), or None. A grid database of one serves the
+        other through storesep.grid.mirror."""
+        st = self.station(name)
+        for other in self.stations.values():
+            if other.name != st.name and _reflects(st, other):
+                return other.name
+        return None
+
     def to_body_ft(self, r_structural_ft) -> np.ndarray:
         """Structural (x aft, y right, z up, ft) -> body axes about the reference CG (x fwd, y right, z down)."""
         r = np.asarray(r_structural_ft, float) - np.asarray(self.cg_ft)
         return r * STRUCTURAL_TO_BODY
+
+
+def _reflects(a: Station, b: Station) -> bool:
+    """Whether station b is station a reflected in the x-z plane (the numbers as written: exact)."""
+    (xa, ya, za), (xb, yb, zb) = a.carriage_cg_ft, b.carriage_cg_ft
+    ra, rb = a.rack_axis_body, b.rack_axis_body
+    return (ya != 0.0 and b.y_ft == -a.y_ft and yb == -ya and (xa, za) == (xb, zb)
+            and (ra[0], -ra[1], ra[2]) == tuple(rb)
+            and (a.pylon_le_x_ft, a.pylon_chord_ft, a.pylon_z_top_ft, a.pylon_z_bottom_ft, a.pylon_thickness_ratio)
+            == (b.pylon_le_x_ft, b.pylon_chord_ft, b.pylon_z_top_ft, b.pylon_z_bottom_ft, b.pylon_thickness_ratio))
 
 
 def _get(table: dict, key: str, path: Path, where: str, kind=float):
@@ -192,7 +214,7 @@ def load_geometry(path=DEFAULT_GEOMETRY) -> CarrierGeometry:
             str(name), y, (_get(st, "carriage_cg_x_ft", path, where), y, _get(st, "carriage_cg_z_ft", path, where)),
             tuple(axis), _get(st, "pylon_le_x_ft", path, where), _get(st, "pylon_chord_ft", path, where),
             _get(st, "pylon_z_top_ft", path, where), _get(st, "pylon_z_bottom_ft", path, where),
-            str(st.get("store", "eglin_store")), _get(st, "pylon_thickness_ratio", path, where))
+            str(st.get("store", "")), _get(st, "pylon_thickness_ratio", path, where))
     area = _get(ref, "area_ft2", path, "reference")
     mac = _get(ref, "mac_ft", path, "reference")
     default = str(doc.get("defaults", {}).get("station", next(iter(stations), "")))

@@ -17,10 +17,11 @@ import numpy as np
 from storesep.clearance.box import Box
 from storesep.errors import InputError
 from storesep.io.tomlfile import read_toml
-from storesep.paths import AIRCRAFT_DIR
+from storesep.defaults import STORE
+from storesep.models.library import model_dir
 from storesep.units import IN_PER_FT
 
-STORE_KINDS = ("eglin_store",)  # store models carried with their own boxes and mass
+STORE_KINDS = (STORE,)  # store models carried with their own boxes and mass
 
 
 @dataclass(frozen=True)
@@ -43,7 +44,7 @@ def parse(src, text: str) -> dict[str, str]:
 
 
 def _kinds(aircraft: str) -> dict:
-    path = AIRCRAFT_DIR / aircraft / "loadout.toml"
+    path = model_dir(aircraft) / "loadout.toml"
     return (read_toml(path, "loadout").get("kinds", {}) if path.is_file() else {}), path
 
 

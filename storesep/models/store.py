@@ -5,10 +5,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from storesep.defaults import STORE
+from storesep.errors import InputError
+from storesep.grid.cache import SYSTEM_FILE
 from storesep.models.fdm import Props, body_offset_ft, new_fdm
 from storesep.models.feet import EJECTOR_FEET, Foot
-
-STORE_MODEL = "eglin_store"
+from storesep.models.library import model_dir
 
 _INTEGRATORS = {
     "simulation/integrator/rate/rotational": "storesep/integration/rate-rotational",
@@ -29,10 +31,23 @@ class MassProperties:
     ixz_slugft2: float
 
 
-def load_store(model: str = STORE_MODEL, dt_s: float | None = None, root=None):
-    """The store FDM with the time step and integrators of its Systems/integration.xml; ``root``: the
-    folder holding ``aircraft/<model>`` (default the project's)."""
-    fdm = new_fdm(model) if root is None else new_fdm(model, root=root)
+def load_store(model: str = STORE, dt_s: float | None = None, root=None, tables_dir=None):
+    """The store FDM with the time step and integrators of its Systems/integration.xml.
+
+    ``tables_dir``: the folder of the grid tables the store flies (storesep.grid.cache.built_tables),
+    for a store found on the model search path (default: its database at the defaults table's
+    carrier and station, for reading the store's own properties; a release names its own);
+    ``root``: instead, a folder holding a complete ``aircraft/<model>`` (its Systems/grid_aero.xml included)."""
+    if root is None:
+        if tables_dir is None:
+            from storesep.models.configuration import default_store_tables
+
+            tables_dir = default_store_tables(model)
+        own = model_dir(model) / "Systems" / SYSTEM_FILE
+        if own.exists():
+            raise InputError(own, "a store folder's own grid tables would be flown instead of the case's grid "
+                                  "database: remove the file (storesep builds the tables of each case's database)")
+    fdm = new_fdm(model, root=root, systems_dir=tables_dir)
     props = Props(fdm)
     for jsb_name, xml_name in _INTEGRATORS.items():
         props[jsb_name] = props[xml_name]

@@ -26,25 +26,28 @@ def fork_available() -> bool:
 
 
 def preload(aircraft=(), stores=()) -> None:
-    """Load models in this process, to be taken (once each) by forked children."""
+    """Load models in this process, to be taken (once each) by forked children: ``aircraft`` model
+    names, ``stores`` (store name, grid tables folder) pairs (storesep.release.bodies.store_tables)."""
     global _OWNER_PID
     from storesep.models.fdm import Props, new_fdm
+    from storesep.models.library import model_dir
     from storesep.models.store import load_store
 
     for m in aircraft:
-        key = ("aircraft", m)
+        key = ("aircraft", str(model_dir(m)))
         if key not in _PRISTINE:
             fdm = new_fdm(m)
             _PRISTINE[key] = (fdm, Props(fdm))
-    for m in stores:
-        key = ("store", m)
+    for m, tables in stores:
+        key = ("store", (str(model_dir(m)), str(tables)))
         if key not in _PRISTINE:
-            _PRISTINE[key] = load_store(m)
+            _PRISTINE[key] = load_store(m, tables_dir=tables)
     _OWNER_PID = os.getpid()
 
 
-def take(kind: str, model: str):
-    """A pristine (fdm, props) in a forked child, or None (then the caller loads one)."""
+def take(kind: str, model):
+    """A pristine (fdm, props) in a forked child, or None (then the caller loads one); ``model``:
+    the key preload gave it (the model's folder; for a store, with its tables' folder)."""
     if _OWNER_PID is None or os.getpid() == _OWNER_PID:
         return None  # never hand the loader's own copy out: it must stay untouched
     got = _PRISTINE.pop((kind, model), None)

@@ -23,32 +23,61 @@ def warm_up() -> None:
         importlib.import_module(name)
 
 
-def prepare_fork() -> None:
-    """Make this process the parent of forked releases: imports done, pristine models loaded."""
+def configurations(scenarios) -> tuple[set, set]:
+    """The models a set of scenarios flies, as ``prepare_fork`` takes them: carrier names and
+    (store name, grid tables folder) pairs. Scenarios of one configuration cost one lookup."""
+    from storesep.release.bodies import store_tables
+
+    aircraft, stores, seen = set(), set(), {}
+    for scn in scenarios:
+        key = (scn.aircraft, scn.store_model, scn.station, scn.grid)
+        if key not in seen:
+            seen[key] = store_tables(scn)
+            aircraft.add(scn.aircraft)
+            stores.add((scn.store_model, str(seen[key])))
+    return aircraft, stores
+
+
+def default_configuration() -> tuple[set, set]:
+    """The defaults table's carrier and store at its default station."""
+    from storesep import defaults
+    from storesep.models.configuration import default_store_tables
+
+    return {defaults.CARRIER}, {(defaults.STORE, str(default_store_tables(defaults.STORE)))}
+
+
+def prepare_fork(models=None) -> None:
+    """Make this process the parent of forked releases: imports done, pristine models loaded.
+    ``models``: (carrier names, (store, tables folder) pairs), see ``configurations``; default the
+    defaults table's configuration. A case of another configuration loads its own models."""
     from storesep.io import tomlfile
-    from storesep.paths import AIRCRAFT_DIR
+    from storesep.models.library import model_dir
+    from storesep.studies.fingerprint import model_folder_sha256
     from storesep.trimming.matrix import model_hash
 
     warm_up()
-    pristine.preload(aircraft={"f16"}, stores={"eglin_store"})
-    for model in ("f16", "eglin_store"):
+    aircraft, stores = models if models is not None else default_configuration()
+    pristine.preload(aircraft=sorted(aircraft), stores=sorted(stores))
+    names = sorted(aircraft | {s for s, _ in stores})
+    for model in names:
         model_hash(model)  # the hash each release's summary stamps, of the models just loaded
+        model_folder_sha256(str(model_dir(model)))
     # What every release of these models parses (geometry and clearance), parsed once here.
-    tomlfile.preload([AIRCRAFT_DIR / "f16" / "geometry.toml", AIRCRAFT_DIR / "f16" / "clearance.toml",
-                      AIRCRAFT_DIR / "eglin_store" / "clearance.toml"])
+    files = [model_dir(m) / f for m in sorted(aircraft) for f in ("geometry.toml", "clearance.toml")]
+    tomlfile.preload([p for p in files + [model_dir(s) / "clearance.toml" for s, _ in stores] if p.is_file()])
 
 
 @contextmanager
-def stream(func, jobs, workers: int = 1, executor=None):
+def stream(func, jobs, workers: int = 1, executor=None, models=None):
     """Yields an iterator of ``func(job)`` over ``jobs``, in completion order (results that must
     be matched to their jobs carry a key). ``executor(jobs, func)``, when given, runs them
-    instead (e.g. on a Dask cluster)."""
+    instead (e.g. on a Dask cluster). ``models``: what the forked children fly (prepare_fork)."""
     pool = None
     try:
         if executor is not None:
             yield executor(jobs, func)  # completion order: callers key their results
         elif pristine.fork_available():
-            prepare_fork()
+            prepare_fork(models)
             gen = forking.stream(func, jobs, workers)
             try:
                 yield gen

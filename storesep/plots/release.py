@@ -10,7 +10,7 @@ import numpy as np
 
 from storesep.models.geometry import load_geometry
 from storesep.plots.outlines import aircraft_outline, store_outline
-from storesep.paths import AIRCRAFT_DIR
+from storesep.models.library import model_dir
 from storesep.release.coupler import ReleaseResult
 from storesep.plots._mpl import plt
 from storesep.plots.png import save_png
@@ -65,7 +65,7 @@ def _separation_frame():
 
 def release_figure(res: ReleaseResult, path=None, scale=5.0, every_s=1.0):
     scn = res.scenario
-    geom = load_geometry(AIRCRAFT_DIR / scn.aircraft / "geometry.toml")
+    geom = load_geometry(model_dir(scn.aircraft) / "geometry.toml")
     shown = [p for p in res.parts if p.name in SHOWN_PARTS]
     # Geometry outlines are about the reference point; the parts already about the CG.
     ac_lines = aircraft_outline(geom, offset_b_ft=_ref_offset(res, geom), boxes=shown)

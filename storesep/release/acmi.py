@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from storesep import __version__
+from storesep.defaults import TACVIEW_NAMES
 from storesep.frames import dcm_to_euler321_deg_many, euler321_to_dcm_many
 from storesep.geodesy import ecef_to_ned, geodetic_from_ecef
 from storesep.release.history import COL
@@ -33,7 +34,6 @@ ACMI_RATE_HZ = 60.0  # frames a second (a 1/600 s step: every 10th step)
 REFERENCE_TIME = "2000-01-01T12:00:00Z"
 AIRCRAFT_ID, STORE_ID, FIRST_CARRIED_ID = 0x101, 0x102, 0x110
 # Tacview's database names (the reference asks for ICAO/NATO names); other models keep theirs.
-TACVIEW_NAMES = {"f16": "F-16C"}
 
 
 @dataclass

@@ -13,8 +13,9 @@ from storesep.models.fdm import Props, new_fdm
 from storesep.models.geometry import CarrierGeometry, Station, load_geometry
 from storesep.models.loadout import set_point_masses
 from storesep.models.store import MassProperties, load_store, mass_properties
+from storesep.models.configuration import choose_grid, grid_tables
+from storesep.models.library import model_dir
 from storesep.parallel import pristine
-from storesep.paths import AIRCRAFT_DIR
 from storesep.release.record import BODY, BODY_PROPERTIES
 from storesep.release.scenario import Scenario
 from storesep.trimming.solve import TrimResult, trim_aircraft
@@ -64,7 +65,7 @@ def carriage_state(r_ec_a, ec_to_a, v_ec_a, w_a, carriage_a, store_rates="aircra
 
 def station_of(scn: Scenario) -> tuple[CarrierGeometry, Station]:
     """The aircraft's geometry and the scenario's store station on it."""
-    geom = load_geometry(AIRCRAFT_DIR / scn.aircraft / "geometry.toml")
+    geom = load_geometry(model_dir(scn.aircraft, scn.source) / "geometry.toml")
     try:
         return geom, geom.station(scn.station)
     except InputError as exc:
@@ -78,12 +79,19 @@ class Store:
     mass: MassProperties
 
 
+def store_tables(scn: Scenario):
+    """The folder of the grid tables the scenario's store flies at its station (built on first use)."""
+    choice = choose_grid(scn.aircraft, scn.station, scn.store_model, scn.grid, scn.source)
+    return grid_tables(choice, scn.store_model)
+
+
 def new_store(scn: Scenario) -> Store:
     """The store's FDM with the scenario's properties, initialised (placed at the release)."""
     # A fresh (or pristine forked, storesep/parallel/pristine.py) store every release: a reused
     # FDM flies within 1e-12 of a fresh one, not bit-identically.
-    got = pristine.take("store", scn.store_model)
-    fdm, props = got if got else load_store(scn.store_model)
+    tables = store_tables(scn)
+    got = pristine.take("store", (str(model_dir(scn.store_model)), str(tables)))
+    fdm, props = got if got else load_store(scn.store_model, tables_dir=tables)
     for name, value in scn.store_properties.items():
         props[name] = value
     fdm.set_dt(scn.dt_s)
@@ -93,7 +101,7 @@ def new_store(scn: Scenario) -> Store:
 
 def setup_aircraft(scn: Scenario, before_trim=None):
     """The aircraft FDM, trimmed for the scenario; ``before_trim(props)`` may load it first."""
-    got = pristine.take("aircraft", scn.aircraft)
+    got = pristine.take("aircraft", str(model_dir(scn.aircraft)))
     fdm = got[0] if got else new_fdm(scn.aircraft)
     fdm.set_dt(scn.dt_s)
     props = Props(fdm)

@@ -25,6 +25,17 @@ def _clean(v):
     return v
 
 
+def grid_database(scn) -> dict:
+    """The grid database the store flew: its name, its own station, whether it was reflected for
+    the case's station, its files' sha256 (no folder: the same summary wherever it is installed)."""
+    from storesep.models.configuration import choose_grid
+
+    choice = choose_grid(scn.aircraft, scn.station, scn.store_model, scn.grid, scn.source)
+    ident = choice.identity()
+    return {"name": choice.name, "station": choice.own_station, "mirrored": choice.mirrored,
+            "grid_csv_sha256": ident["grid.csv"], "grid_toml_sha256": ident["grid.toml"]}
+
+
 def summary(res: ReleaseResult) -> dict:
     scn, trim = res.scenario, res.trim
     return {
@@ -32,7 +43,7 @@ def summary(res: ReleaseResult) -> dict:
         "scenario": scn.name, "source": scn.source,
         "aircraft": scn.aircraft, "aircraft_model_hash": model_hash(scn.aircraft),
         "store": scn.store_model, "store_model_hash": model_hash(scn.store_model),
-        "station": scn.station, "maneuver": scn.maneuver,
+        "station": scn.station, "maneuver": scn.maneuver, "grid_database": grid_database(scn),
         "verdict": res.verdict, "reason": res.reason,
         "trim": {k: _clean(v) for k, v in trim.as_dict().items()},
         "metrics": {k: _clean(v) for k, v in res.metrics.items()},

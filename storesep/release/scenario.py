@@ -4,9 +4,11 @@ A scenario is a plain JSBSim script (plain JSBSim runs it for the aircraft alone
 fly) with one extra element that JSBSim ignores::
 
     <runscript name="...">
-      <use aircraft="f16" initialize="init_m080_h10k"/>     <!-- aircraft/f16/init_m080_h10k.xml -->
+      <use aircraft="f16" initialize="init_m080_h10k"/>     <!-- init_m080_h10k.xml beside this file,
+                                                               else in the aircraft's folder -->
       <storesep version="1">
-        <store model="eglin_store" station="7"/>
+        <store model="eglin_store" station="7"/>             <!-- grid="DIR": a grid database folder
+                                                               (default: the station's own) -->
         <release time_s="0.0"/>                              <!-- after the trim, s -->
         <ejectors fwd_lbf="2400" aft_lbf="9600" cutoff="cg"/> <!-- optional: override the store XML -->
         <options store_rates="aircraft" coupling="two-way" carrier="fcs"/>  <!-- "none" / "seed": the seed's
@@ -34,9 +36,10 @@ from dataclasses import MISSING, dataclass, field, fields, replace
 from pathlib import Path
 from types import MappingProxyType
 
+from storesep import defaults
 from storesep.errors import InputError
 from storesep.io.names import check_name
-from storesep.paths import AIRCRAFT_DIR
+from storesep.models.library import model_dir
 from storesep.release.carrier import CARRIERS
 from storesep.models.loadout import parse as parse_loadout
 from storesep.release.criteria import part_factors
@@ -51,7 +54,7 @@ SCENARIO_VERSION = "1"
 # What <storesep> may hold: element -> its attributes. Anything else is refused (a misspelt
 # attribute would otherwise be ignored and the run flown on the default).
 STORESEP_SCHEMA = {
-    "store": ("model", "station"), "release": ("time_s",), "ejectors": ("fwd_lbf", "aft_lbf", "cutoff"),
+    "store": ("model", "station", "grid"), "release": ("time_s",), "ejectors": ("fwd_lbf", "aft_lbf", "cutoff"),
     "options": ("store_rates", "coupling", "carrier"), "loadout": ("stores",),
     "criteria": ("separation_distance_ft", "criteria_window_ft", "max_theta_rel_deg", "max_psi_rel_deg",
                  "max_p_rel_rad_s", "max_q_rel_rad_s", "max_r_rel_rad_s", "part_factor", "store_factor",
@@ -69,8 +72,11 @@ class Scenario:
     aircraft: str
     trim: TrimCondition
     maneuver: str
-    store_model: str = "eglin_store"
-    station: str = "7"
+    store_model: str = defaults.STORE
+    station: str = defaults.STATION
+    # The grid database folder the store flies (absolute); "": the station's default
+    # (storesep.models.configuration.choose_grid).
+    grid: str = ""
     release_time_s: float = 0.0
     run_time_s: float = 3.0  # after release
     dt_s: float = 1.0 / 600.0
@@ -170,9 +176,14 @@ def _parse_xml(path: Path):
 
 
 def read_initialize(aircraft: str, name: str, src) -> dict:
-    path = AIRCRAFT_DIR / aircraft / f"{name}.xml"
-    if not path.is_file():
-        raise InputError(src, f"<use initialize='{name}'>: no file {path}")
+    """The initialisation file ``<name>.xml``: beside the scenario ``src`` first (a user's flight
+    condition lives with the user's scenario), else in the aircraft's folder (as JSBSim looks)."""
+    if not name or Path(name).name != name:
+        raise InputError(src, f"<use initialize='{name}'>: expected a file name without a folder")
+    candidates = [Path(src).parent / f"{name}.xml", model_dir(aircraft, src) / f"{name}.xml"]
+    path = next((p for p in candidates if p.is_file()), None)
+    if path is None:
+        raise InputError(src, f"<use initialize='{name}'>: no file {candidates[0]} nor {candidates[1]}")
     root = _parse_xml(path)
     out = {
         "mach": _unit_value(path, root, "mach", {"": 1.0}),
@@ -225,8 +236,10 @@ def _aircraft_and_init(path, root) -> tuple[str, dict]:
     if use is None or not use.get("aircraft"):
         raise InputError(path, "<use aircraft='...'> is missing")
     aircraft = use.get("aircraft")
-    if not (AIRCRAFT_DIR / aircraft / f"{aircraft}.xml").is_file():
-        raise InputError(path, f"<use aircraft='{aircraft}'>: no model {AIRCRAFT_DIR / aircraft / (aircraft + '.xml')}")
+    try:
+        model_dir(aircraft, path)
+    except InputError as exc:
+        raise InputError(path, f"<use aircraft='{aircraft}'>: {exc.problem}") from None
     if not use.get("initialize"):
         raise InputError(path, "<use initialize='...'> is missing")
     return aircraft, read_initialize(aircraft, use.get("initialize"), path)
@@ -271,13 +284,19 @@ def _release_settings(path, ss, aircraft: str) -> dict:
     options, loadout, criteria (each checked; defaults from DEFAULTS)."""
     store = ss.find("store")
     store_model = store.get("model", DEFAULTS["store_model"]) if store is not None else DEFAULTS["store_model"]
-    if not (AIRCRAFT_DIR / store_model / f"{store_model}.xml").is_file():
-        raise InputError(path, f"<store model='{store_model}'>: no model in {AIRCRAFT_DIR}")
+    try:
+        model_dir(store_model, path)
+    except InputError as exc:
+        raise InputError(path, f"<store model='{store_model}'>: {exc.problem}") from None
     station = store.get("station", DEFAULTS["station"]) if store is not None else DEFAULTS["station"]
     try:
         check_station(aircraft, station)
     except InputError as exc:
         raise InputError(path, f"<store station='{station}'>: {exc.problem}") from None
+    grid = store.get("grid", "") if store is not None else ""
+    if grid:
+        grid = str((path.parent / grid).resolve())  # relative to the scenario's folder
+    check_grid(path, aircraft, station, store_model, grid, "<store grid=...>" if grid else f"<store station='{station}'>")
     ejectors = ss.find("ejectors")
     forces = {foot: _float(path, ejectors, f"{foot}_lbf") for foot in ("fwd", "aft")
               if ejectors is not None and ejectors.get(f"{foot}_lbf") is not None}
@@ -288,7 +307,7 @@ def _release_settings(path, ss, aircraft: str) -> dict:
     crit = ss.find("criteria")
     factors = crit.get("part_factors", "") if crit is not None else ""
     part_factors(path, factors)
-    return dict(store_model=store_model, station=station, ejector_force_lbf=forces,
+    return dict(store_model=store_model, station=station, grid=grid, ejector_force_lbf=forces,
                 cutoff=_choice(path, ejectors, "ejectors", "cutoff", CUTOFFS),
                 store_rates=_choice(path, opts, "options", "store_rates", STORE_RATES),
                 coupling=_choice(path, opts, "options", "coupling", COUPLINGS),
@@ -299,9 +318,19 @@ def _release_settings(path, ss, aircraft: str) -> dict:
                 **{k: _float(path, crit, k, DEFAULTS[k], positive=True) for k in CRITERIA_FLOATS})
 
 
+def check_grid(src, aircraft: str, station: str, store: str, grid: str, what: str) -> None:
+    """InputError (naming ``src`` and ``what``) unless the case has a grid database for its station."""
+    from storesep.models.configuration import choose_grid
+
+    try:
+        choose_grid(aircraft, str(station), store, grid, src)
+    except InputError as exc:
+        raise InputError(src, f"{what}: {exc.problem}") from None
+
+
 def check_station(aircraft: str, station) -> None:
-    """InputError unless the aircraft's geometry (aircraft/<aircraft>/geometry.toml) has the station."""
-    geometry = AIRCRAFT_DIR / aircraft / "geometry.toml"
+    """InputError unless the aircraft's geometry (<aircraft folder>/geometry.toml) has the station."""
+    geometry = model_dir(aircraft) / "geometry.toml"
     if geometry.is_file():
         from storesep.models.geometry import load_geometry
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from storesep.paths import AIRCRAFT_DIR, SCRIPTS_DIR
+from storesep.models.library import model_dir
 from storesep.release.scenario import Scenario
 from storesep.trimming.solve import JSBSIM_MODE
 
@@ -74,14 +74,17 @@ def script_xml(scn: Scenario, description: str = "") -> str:
 """
 
 
-def write_scenarios(scenarios, folder=SCRIPTS_DIR / "seed") -> list[Path]:
+def write_scenarios(scenarios, folder) -> list[Path]:
+    """Each scenario's script into ``folder``, with its initialisation file beside it unless the
+    aircraft's folder already has that very file (a scenario finds it in either place)."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     written = []
     for scn in scenarios:
-        init, text = AIRCRAFT_DIR / scn.aircraft / f"{init_name(scn)}.xml", init_xml(scn)
-        if not init.exists() or init.read_text() != text:
-            init.write_text(text)
+        name, text = f"{init_name(scn)}.xml", init_xml(scn)
+        in_model = model_dir(scn.aircraft) / name
+        if not (in_model.is_file() and in_model.read_text() == text):
+            (folder / name).write_text(text)
         path = folder / f"{scn.name}.xml"
         path.write_text(script_xml(scn, _describe(scn)))
         written.append(path)

@@ -23,13 +23,15 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from storesep.coefficients import COEFFICIENTS
+from storesep.defaults import EGLIN_WING, STORE
+from storesep.models.library import model_dir
 from storesep.paths import AIRCRAFT_DIR
 from storesep.replay.cts import CtsOptions, CtsResult, run_cts
 from storesep.replay.eglin import (CFD_COLUMNS, CFD_TRAJECTORY, LOAD_FILES, Comparison, channels_of, check_data_dir,
                                    compare, condition_from_name, default_data_dir, read_table)
 from storesep.replay.loads import read_load_history, to_coefficients
 
-GEOMETRY = AIRCRAFT_DIR / "eglin_wing" / "geometry.toml"
+GEOMETRY = AIRCRAFT_DIR / EGLIN_WING / "geometry.toml"
 STATION = "pylon_left"
 # Small enough that generation takes seconds (450 poses per Mach); carriage (0, 0, 0, theta 0) a node.
 METHOD_BREAKPOINTS = {"mach": [0.85, 0.95], "x_ft": [-3.0, -2.0, -1.0, 0.0, 0.5], "y_ft": [-1.0, 0.0, 1.0],
@@ -107,8 +109,8 @@ def fly(database: Path, condition, dt_s=None) -> CtsResult:
 
     with tempfile.TemporaryDirectory(prefix="storesep_method_") as tmp:
         root = Path(tmp)
-        shutil.copytree(AIRCRAFT_DIR / "eglin_store", root / "aircraft" / "eglin_store")
-        build(load_database(database), root / "aircraft" / "eglin_store" / "Systems" / "grid_aero.xml")
+        shutil.copytree(model_dir(STORE), root / "aircraft" / STORE)
+        build(load_database(database), root / "aircraft" / STORE / "Systems" / "grid_aero.xml")
         return run_cts(None, T_END_S, condition, CtsOptions(damping=True, grid=True, root=root, dt_s=dt_s))
 
 

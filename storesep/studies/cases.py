@@ -11,6 +11,7 @@ import itertools
 import math
 from pathlib import Path
 
+from storesep import defaults
 from storesep.errors import InputError
 from storesep.io.names import check_name
 from storesep.io.tomlfile import read_toml
@@ -18,7 +19,8 @@ from storesep.release.scenario import DEFAULTS as SCENARIO_DEFAULTS
 from storesep.release.carrier import CARRIERS
 from storesep.models.loadout import parse as parse_loadout
 from storesep.release.criteria import part_factors
-from storesep.release.scenario import CRITERIA_FLOATS, COUPLINGS, CUTOFFS, MANEUVERS, STORE_RATES, Scenario, check_station
+from storesep.release.scenario import (CRITERIA_FLOATS, COUPLINGS, CUTOFFS, MANEUVERS, STORE_RATES, Scenario, check_grid,
+                                       check_station)
 from storesep.trimming.solve import TrimCondition
 from storesep.trimming.seed import seed_table
 
@@ -31,13 +33,17 @@ CASE_KEYS = {
     # the criteria (release/criteria.py)
     **{k: float for k in CRITERIA_FLOATS}, "part_factors": str,
     "loadout": str,  # other stores carried, "station=kind,..." (models/loadout.py)
+    # the configuration: carrier and store models (on the model search path) and the grid database
+    # folder (relative to the matrix file; "" the station's default)
+    "aircraft": str, "store_model": str, "grid": str,
 }
 # A case's defaults: the sweep's own flight condition, then the release settings' defaults as
 # the Scenario defines them (release/scenario.py DEFAULTS: one table, read here).
 DEFAULTS = {"mach": 0.8, "altitude_ft": 10000.0, "maneuver": "level",
             **{k: SCENARIO_DEFAULTS[k] for k in ("station", "run_time_s", "dt_s", "cutoff", "store_rates",
                                                  "release_time_s", "coupling", "carrier",
-                                                 *CRITERIA_FLOATS, "part_factors", "loadout")}}
+                                                 *CRITERIA_FLOATS, "part_factors", "loadout")},
+            "aircraft": defaults.CARRIER, "store_model": SCENARIO_DEFAULTS["store_model"], "grid": ""}
 INPUT_COLUMNS = tuple(CASE_KEYS)  # the results table's input columns, in this order
 _CHOICES = {"maneuver": MANEUVERS, "cutoff": CUTOFFS, "store_rates": STORE_RATES, "coupling": COUPLINGS, "carrier": CARRIERS}
 # The keys each manoeuvre reads; one it does not read is refused, not silently ignored.
@@ -88,20 +94,29 @@ def check_value(src, where, key, value):
     return out if isinstance(value, list) else out[0]
 
 
+def _grid_paths(matrix_path: Path, table: dict) -> dict:
+    """A table's grid folders (one or a list) made absolute, relative to the matrix file's folder."""
+    if "grid" in table:
+        g = table["grid"]
+        absolute = [str((matrix_path.parent / v).resolve()) if v else "" for v in (g if isinstance(g, list) else [g])]
+        table["grid"] = absolute if isinstance(g, list) else absolute[0]
+    return table
+
+
 def read_matrix(path) -> list[dict]:
     path = Path(path)
     doc = read_toml(path, "matrix")
     unknown = set(doc) - {"defaults", "cases"}
     if unknown:
         raise InputError(path, f"unknown table(s) {sorted(unknown)}: expected [defaults] and [[cases]]")
-    defaults = {k: check_value(path, "[defaults]", k, v) for k, v in doc.get("defaults", {}).items()}
+    defaults = _grid_paths(path, {k: check_value(path, "[defaults]", k, v) for k, v in doc.get("defaults", {}).items()})
     tables = doc.get("cases", [])
     if not isinstance(tables, list) or not tables:
         raise InputError(path, "no [[cases]] table")
     cases = []
     for i, tab in enumerate(tables):
         where = f"[[cases]] number {i + 1}"
-        entries = {k: check_value(path, where, k, v) for k, v in tab.items()}
+        entries = _grid_paths(path, {k: check_value(path, where, k, v) for k, v in tab.items()})
         merged = DEFAULTS | defaults | entries
         lists = {k: v for k, v in merged.items() if isinstance(v, list)}
         base = merged.get("name") or f"case{i + 1}"
@@ -136,8 +151,8 @@ def check_case(src, case: dict) -> None:
         raise InputError(src, f"case '{name}': {exc.problem}") from None
 
 
-def scenario_from_case(case: dict, aircraft: str = "f16") -> Scenario:
-    """The Scenario of a case; a bad combination raises InputError (recorded as a failed case)."""
+def trim_condition(case: dict) -> TrimCondition:
+    """The trim condition of a case's flight condition and manoeuvre (checked: in the models' data)."""
     name = case["name"]
     m = case.get("maneuver", "level")
     alt, mach = case.get("altitude_ft"), case.get("mach")
@@ -159,7 +174,20 @@ def scenario_from_case(case: dict, aircraft: str = "f16") -> Scenario:
     else:
         raise InputError(name, f"maneuver '{m}', expected one of {', '.join(MANEUVERS)}")
     cond.validate()
-    check_station(aircraft, case.get("station", DEFAULTS["station"]))
+    return cond
+
+
+def scenario_from_case(case: dict) -> Scenario:
+    """The Scenario of a case; a bad combination raises InputError (recorded as a failed case)."""
+    name = case["name"]
+    aircraft = case.get("aircraft") or DEFAULTS["aircraft"]
+    m = case.get("maneuver", "level")
+    cond = trim_condition(case)
+    station = str(case.get("station", DEFAULTS["station"]))
+    store = case.get("store_model") or DEFAULTS["store_model"]
+    check_station(aircraft, station)
+    grid = case.get("grid") or ""
+    check_grid(name, aircraft, station, store, grid, f"grid '{grid}'" if grid else f"station '{station}'")
     run = case.get("run_time_s", DEFAULTS["run_time_s"])
     if not run > 0:
         raise InputError(name, f"run_time_s must be positive, got {run}")
@@ -169,6 +197,6 @@ def scenario_from_case(case: dict, aircraft: str = "f16") -> Scenario:
     forces = {f: case[f"ejector_{f}_lbf"] for f in ("fwd", "aft") if case.get(f"ejector_{f}_lbf") is not None}
     d = DEFAULTS | {k: v for k, v in case.items() if v is not None}
     return Scenario(name=name, source=f"case {name}", aircraft=aircraft, trim=cond, maneuver=m,
-                    station=str(d["station"]), release_time_s=d["release_time_s"], run_time_s=run, dt_s=dt,
+                    store_model=store, station=station, grid=grid, release_time_s=d["release_time_s"], run_time_s=run, dt_s=dt,
                     ejector_force_lbf=forces, cutoff=d["cutoff"], store_rates=d["store_rates"], coupling=d["coupling"],
                     carrier=d["carrier"], part_factors=d["part_factors"], loadout=d["loadout"], **{k: d[k] for k in CRITERIA_FLOATS})

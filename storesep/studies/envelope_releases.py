@@ -51,6 +51,7 @@ def run_envelope(base: dict, parameter: str, machs, altitudes_ft, lo: float, hi:
                  workers: int = 1, figures: bool = True, progress: bool = True, executor=None,
                  find: str | None = None) -> list[dict]:
     """``find``: "highest" or "lowest" safe value (default: the parameter's, envelope.PARAMETERS)."""
+    from storesep.studies.cases import scenario_from_case
     from storesep.studies.montecarlo import Nominal
     from storesep.parallel.runner import stream
 
@@ -67,7 +68,7 @@ def run_envelope(base: dict, parameter: str, machs, altitudes_ft, lo: float, hi:
     find = find or ("highest" if PARAMETERS[parameter][1] == "low" else "lowest")
     safe_end, unsafe_end = (lo, hi) if find == "highest" else (hi, lo)
     out = output_folder(out_dir)
-    nominal_lbf = Nominal.read().ejector_lbf if parameter == "ejector_ratio" else {}
+    nominal_lbf = Nominal.read(scenario_from_case({**base, "name": base.get("name") or "envelope_base"})).ejector_lbf if parameter == "ejector_ratio" else {}
     keys = [(float(m), float(a)) for a in altitudes_ft for m in machs]
     flown = []
     bar = None

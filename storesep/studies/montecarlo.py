@@ -55,10 +55,13 @@ class Nominal:
     mass: NominalMass
 
     @classmethod
-    def read(cls, store_model: str = "eglin_store") -> "Nominal":
+    def read(cls, scn=None) -> "Nominal":
+        """The nominal values of the store the scenario ``scn`` flies (its own model and grid; None:
+        the defaults table's store)."""
         from storesep.models.store import load_store
+        from storesep.release.bodies import store_tables
 
-        fdm, ps = load_store(store_model)
+        fdm, ps = load_store() if scn is None else load_store(scn.store_model, tables_dir=store_tables(scn))
         fdm.run_ic()
         grid = {f"storesep/aero/{c}-{part}-{k}": ps[f"storesep/aero/{c}-{part}-{k}"] for c in COEFFICIENTS
                 for part in AERO_DISPERSIONS for k in ("bias", "scale")}
@@ -179,12 +182,16 @@ def _fmt(v) -> str:
 
 def _guard(out: Path, cfg: MonteCarloConfig, nominal: Nominal) -> None:
     """A folder holds one Monte Carlo: resuming is allowed only with the same configuration, the
-    same model files (aircraft and store folders, grid tables included) and storesep version."""
+    same model files (aircraft and store folders, the grid database) and storesep version."""
     from storesep.studies.fingerprint import model_folder_sha256
 
     path = out / "montecarlo_config.json"
     scn = base_scenario(cfg)
-    models = {m: model_folder_sha256(m) for m in sorted({scn.aircraft, scn.store_model})}
+    from storesep.models.configuration import choose_grid
+    from storesep.models.library import model_dir
+
+    models = {m: model_folder_sha256(str(model_dir(m))) for m in sorted({scn.aircraft, scn.store_model})}
+    models["grid"] = choose_grid(scn.aircraft, scn.station, scn.store_model, scn.grid, scn.source).identity()
     doc = {"storesep_version": __version__, "config_sha256": cfg.digest(), "models_sha256": models,
            "source": cfg.source, "seed": cfg.seed,
            "n": cfg.n, "dt_s": cfg.dt_s, "dispersions": [{"input": d.name, "dist": d.dist, **d.params}
@@ -212,7 +219,7 @@ def run_montecarlo(cfg: MonteCarloConfig, out_dir, workers: int = 1, figures: bo
     from storesep.parallel.runner import stream
 
     out = output_folder(out_dir)
-    nominal = Nominal.read()
+    nominal = Nominal.read(base_scenario(cfg))
     jobs = build_jobs(cfg, nominal)
     _guard(out, cfg, nominal)
     path = out / "runs.csv"

@@ -93,13 +93,16 @@ def _run_star(args):
 
 
 def fingerprint_of(case: dict) -> str:
-    """The case's fingerprint over the models it flies (the defaults' where it is unflyable)."""
+    """The case's fingerprint over the models and the grid database it flies (its inputs alone where
+    it is unflyable: a failed row is recomputed whenever they change)."""
+    from storesep.models.configuration import choose_grid
+
     try:
         scn = scenario_from_case(case)
-        models = (scn.aircraft, scn.store_model)
+        grid = choose_grid(scn.aircraft, scn.station, scn.store_model, scn.grid, scn.source).identity()
     except InputError:
-        models = ("f16", "eglin_store")
-    return case_fingerprint(case, models)
+        return case_fingerprint(case, ())
+    return case_fingerprint(case, (scn.aircraft, scn.store_model), grid)
 
 
 def _reusable(results: Path, cases: list[dict]) -> tuple[dict, dict, list[str]]:

@@ -14,7 +14,8 @@ import jsbsim
 
 from storesep.errors import InputError
 from storesep.models.fdm import Props, new_fdm
-from storesep.paths import AIRCRAFT_DIR
+from storesep.defaults import JSBSIM_PEER
+from storesep.models.library import model_dir
 from storesep.trimming.seed import seed_table
 from storesep.trimming.solve import TrimCondition, open_loop_drift, trim_aircraft
 
@@ -37,10 +38,10 @@ def conditions(matrix: str, xcg_cbar: float | None = None) -> list[TrimCondition
 @lru_cache(maxsize=None)
 def model_hash(model: str) -> str:
     """Content hash of an aircraft folder's XML, to stamp outputs with the model that made them.
-    Hashed once a process (the store's 14 MB of grid tables take ~17 ms): a sweep's parent
+    Hashed once a process: a sweep's parent
     hashes the models it loaded before it forks, its cases stamp that hash."""
     h = hashlib.sha256()
-    folder = AIRCRAFT_DIR / model
+    folder = model_dir(model)
     for path in sorted(folder.rglob("*.xml")):
         h.update(path.relative_to(folder).as_posix().encode())
         h.update(path.read_bytes())
@@ -92,7 +93,7 @@ def peer_trim(c: TrimCondition) -> dict:
     No fallback solver: the point is what JSBSim's trim does with that model.
     """
     from storesep.trimming.solve import quiet_stdout, run_simple_trim
-    fdm = new_fdm("f16", root=jsbsim_root())
+    fdm = new_fdm(JSBSIM_PEER, root=jsbsim_root())
     p = Props(fdm)
     fdm["ic/h-sl-ft"] = c.altitude_ft
     fdm["ic/mach"] = c.mach

@@ -60,7 +60,7 @@ def test_separation_picture_draws_every_snapshot_of_both_bodies(res, tmp_path):
     assert [t.get_text() for t in top.texts] == [f"{res.column('t_s')[k]:.0f} s" for k in snaps]
     ac_outline = top.lines[2].get_xydata()
     breaks = int(np.isnan(ac_outline[:, 0]).sum())
-    n_lines = len(figures.aircraft_outline(figures.load_geometry(figures.AIRCRAFT_DIR / "f16" / "geometry.toml"),
+    n_lines = len(figures.aircraft_outline(figures.load_geometry(figures.model_dir("f16") / "geometry.toml"),
                                            boxes=[p for p in res.parts if p.name in figures.SHOWN_PARTS]))
     assert breaks == n_lines * len(snaps)
     plt.close(fig)

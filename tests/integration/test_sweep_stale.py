@@ -51,16 +51,32 @@ def test_recorded_fingerprint_other_than_now_is_recomputed(tmp_path, capsys):
     assert _rows(tmp_path)["a"]["case_fingerprint"] == good
 
 
-def test_model_content_changes_the_fingerprint(tmp_path, monkeypatch):
-    shutil.copytree(fingerprint.AIRCRAFT_DIR / "eglin_store", tmp_path / "eglin_store")
-    monkeypatch.setattr(fingerprint, "AIRCRAFT_DIR", tmp_path)
+def test_model_content_changes_the_fingerprint(tmp_path):
+    """A store folder of the user's (on the model search path) edited, and a grid database edited:
+    each changes the fingerprint; the same inputs again give the same one."""
+    from storesep.models import library
+    from storesep.paths import AIRCRAFT_DIR, GRIDS_DIR
+    from storesep.studies.sweep import fingerprint_of
+
+    shutil.copytree(AIRCRAFT_DIR / "eglin_store", tmp_path / "models" / "eglin_store")
+    shutil.copytree(GRIDS_DIR / "f16_sta7_generic", tmp_path / "db")
+    case = dict(CASES[0], grid=str(tmp_path / "db"))
+    library.set_user_dirs([tmp_path / "models"])
     fingerprint.model_folder_sha256.cache_clear()
     try:
-        before = fingerprint.case_fingerprint(CASES[0], ("eglin_store",))
-        grid = tmp_path / "eglin_store" / "Systems" / "grid_aero.xml"
-        grid.write_text(grid.read_text() + "\n<!-- rebuilt -->\n")
+        before = fingerprint_of(case)
+        assert fingerprint_of(dict(case)) == before
+        xml = tmp_path / "models" / "eglin_store" / "eglin_store.xml"
+        xml.write_text(xml.read_text() + "\n<!-- edited -->\n")
         fingerprint.model_folder_sha256.cache_clear()
-        assert fingerprint.case_fingerprint(CASES[0], ("eglin_store",)) != before
-        assert fingerprint.case_fingerprint(dict(CASES[0], mach=0.81), ("eglin_store",)) != before
+        edited_store = fingerprint_of(case)
+        assert edited_store != before
+        csv = tmp_path / "db" / "grid.csv"
+        lines = csv.read_text().splitlines()
+        lines[-1] = lines[-1].rsplit(",", 1)[0] + ",0.5"  # one CAT value of one point changed
+        csv.write_text("\n".join(lines) + "\n")
+        assert fingerprint_of(case) != edited_store
+        assert fingerprint_of(dict(case, mach=0.81)) != fingerprint_of(case)
     finally:
+        library.set_user_dirs([])
         fingerprint.model_folder_sha256.cache_clear()
