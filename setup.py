@@ -1,14 +1,39 @@
-"""The optional C extension, the one part of the build pyproject.toml cannot state in a stable
-form (setuptools' ``ext-modules`` table there is experimental). Everything else is in
-pyproject.toml.
+"""The two parts of the build pyproject.toml cannot state in a stable form.
 
-storesep.release._kernel (storesep/release/_kernel.c): the coupler's per-step kinematics and free-flight steps.
-``optional=True``: without a C compiler the build skips it with a warning and storesep runs the
-same steps in Python. ``-ffp-contract=off`` keeps the compiled arithmetic bit-identical to
-Python's (no fused multiply-add); compilers that do not know the flag warn and go on.
+1. The optional C extension storesep.release._kernel (storesep/release/_kernel.c): the coupler's
+   per-step kinematics and free-flight steps. ``optional=True``: without a C compiler the build
+   skips it with a warning and storesep runs the same steps in Python. ``-ffp-contract=off`` keeps
+   the compiled arithmetic bit-identical to Python's (no fused multiply-add); compilers that do not
+   know the flag warn and go on.
+2. The built-in models and data in a wheel: the checkout's ``aircraft/``, ``data/`` and ``scripts/``
+   are copied into the package as ``storesep/_builtin/`` (storesep/paths.py finds them there), so
+   an installed storesep carries its models, grid databases, reference data and example scenarios.
+   The checkout keeps its layout; an editable install reads the checkout's folders directly.
 """
 
-from setuptools import Extension, setup
+import shutil
+from pathlib import Path
 
-setup(ext_modules=[Extension("storesep.release._kernel", ["storesep/release/_kernel.c"], optional=True,
+from setuptools import Extension, setup
+from setuptools.command.build_py import build_py
+
+BUILTIN_FOLDERS = ("aircraft", "data", "scripts")
+SKIP = shutil.ignore_patterns("__pycache__", "*.pyc", "grid_aero.xml", ".*")
+
+
+class BuildWithModels(build_py):
+    def run(self):
+        super().run()
+        if getattr(self, "editable_mode", False):
+            return  # an editable install reads the checkout itself
+        here = Path(__file__).resolve().parent
+        target = Path(self.build_lib) / "storesep" / "_builtin"
+        for name in BUILTIN_FOLDERS:
+            if (here / name).is_dir():
+                shutil.rmtree(target / name, ignore_errors=True)
+                shutil.copytree(here / name, target / name, ignore=SKIP)
+
+
+setup(cmdclass={"build_py": BuildWithModels},
+      ext_modules=[Extension("storesep.release._kernel", ["storesep/release/_kernel.c"], optional=True,
                              extra_compile_args=["-O2", "-ffp-contract=off"])])

@@ -14,6 +14,10 @@ def register(sub) -> None:
     g.add_argument("--output", "-o", type=Path, default=Path("scripts") / "seed",
                    help="folder (default scripts/seed under the working folder)")
     g.set_defaults(func=generate)
+    e = s.add_parser("examples", help="copy the built-in example scenarios into a folder of yours")
+    e.add_argument("--output", "-o", type=Path, default=Path("examples"),
+                   help="folder (default examples/ under the working folder)")
+    e.set_defaults(func=examples)
 
 
 def generate(args) -> int:
@@ -22,4 +26,23 @@ def generate(args) -> int:
 
     paths = write_scenarios([scenario_from_case(c) for c in seed_cases()], args.output)
     print(f"wrote {len(paths)} scenario scripts to {paths[0].parent}/")
+    return 0
+
+
+def examples(args) -> int:
+    import shutil
+
+    from storesep.errors import InputError
+    from storesep.io.tables import check_folder_target
+    from storesep.paths import SCRIPTS_DIR
+
+    src = sorted((SCRIPTS_DIR / "examples").glob("*.xml"))
+    check_folder_target(args.output, "--output")
+    clash = [p.name for p in src if (args.output / p.name).exists()]
+    if clash:
+        raise InputError(args.output / clash[0], "exists: copy the examples into a new or other folder")
+    args.output.mkdir(parents=True, exist_ok=True)
+    for p in src:
+        shutil.copyfile(p, args.output / p.name)
+    print(f"copied {len(src)} example scenarios to {args.output}/: storesep run {args.output / src[0].name}")
     return 0
