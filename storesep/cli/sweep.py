@@ -17,6 +17,8 @@ def register(sub) -> None:
     p.add_argument("--output", "-o", type=Path, default=Path("out/sweep"), help="output folder (default out/sweep)")
     p.add_argument("--workers", "-j", type=argtypes.count, default=max(1, min(2, os.cpu_count() or 1)),
                    help="local worker processes (default: 2 or the number of cores, if fewer)")
+    p.add_argument("--station", default=None,
+                   help="fly every case from this station (its own grid database, or its mirror's reflected)")
     p.add_argument("--no-figures", action="store_true", help="skip per-case and envelope figures")
     p.add_argument("--acmi", action="store_true",
                    help="also write each case's Tacview ACMI recording (cases/<name>/release.acmi)")
@@ -25,7 +27,7 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from storesep.studies.cases import LARGE_MATRIX, read_matrix, seed_cases
+    from storesep.studies.cases import LARGE_MATRIX, check_case, read_matrix, seed_cases
     from storesep.errors import InputError
     from storesep.studies.report import write_report
     from storesep.parallel.distributed import open_executor
@@ -34,6 +36,9 @@ def run(args) -> int:
     if args.workers < 1:
         raise InputError("--workers", f"must be at least 1, got {args.workers}")
     cases = seed_cases() if args.matrix == "seed" else read_matrix(args.matrix)
+    if args.station is not None:
+        cases = [dict(c, station=str(args.station)) for c in cases]
+        check_case("--station", cases[0])  # one line, exit 2, when the station has no database
     if len(cases) > LARGE_MATRIX:
         # ~0.17 s of one core a case (benchmarks/README.md): say what is coming before it starts.
         print(f"sweep: {len(cases):,} cases, about {len(cases) * 0.17 / args.workers / 60:.0f} min on "

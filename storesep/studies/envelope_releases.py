@@ -68,7 +68,11 @@ def run_envelope(base: dict, parameter: str, machs, altitudes_ft, lo: float, hi:
     find = find or ("highest" if PARAMETERS[parameter][1] == "low" else "lowest")
     safe_end, unsafe_end = (lo, hi) if find == "highest" else (hi, lo)
     out = output_folder(out_dir)
-    nominal_lbf = Nominal.read(scenario_from_case({**base, "name": base.get("name") or "envelope_base"})).ejector_lbf if parameter == "ejector_ratio" else {}
+    from storesep.parallel.runner import configurations
+
+    base_scn = scenario_from_case({**base, "name": base.get("name") or "envelope_base"})
+    models = configurations([base_scn])
+    nominal_lbf = Nominal.read(base_scn).ejector_lbf if parameter == "ejector_ratio" else {}
     keys = [(float(m), float(a)) for a in altitudes_ft for m in machs]
     flown = []
     bar = None
@@ -88,7 +92,7 @@ def run_envelope(base: dict, parameter: str, machs, altitudes_ft, lo: float, hi:
     def evaluate_many(pairs):
         jobs = [(i, case_for(base, parameter, k[0], k[1], v, nominal_lbf)) for i, (k, v) in enumerate(pairs)]
         got = {}
-        with stream(_evaluate, jobs, workers, executor) as rows:
+        with stream(_evaluate, jobs, workers, executor, models=models) as rows:
             for i, row in rows:
                 got[i] = row
                 if bar is not None:

@@ -247,7 +247,9 @@ def run_montecarlo(cfg: MonteCarloConfig, out_dir, workers: int = 1, figures: bo
             finish({"run": run, **flown, **failure_fields(exc)})
         flyable = [j for j in pending if not isinstance(j[1], InputError)]
         if flyable:
-            with stream(run_one, flyable, workers, executor) as rows:
+            from storesep.parallel.runner import configurations
+
+            with stream(run_one, flyable, workers, executor, models=configurations([base_scenario(cfg)])) as rows:
                 for row in rows:
                     finish(row)
     finally:

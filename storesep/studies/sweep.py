@@ -105,6 +105,23 @@ def fingerprint_of(case: dict) -> str:
     return case_fingerprint(case, (scn.aircraft, scn.store_model), grid)
 
 
+def case_configurations(cases: list[dict]):
+    """The models the cases fly (storesep.parallel.runner.configurations), one lookup per distinct
+    (carrier, store, station, grid); a case that cannot be flown adds nothing."""
+    from storesep.parallel.runner import configurations
+
+    first = {}
+    for c in cases:
+        first.setdefault((c.get("aircraft"), c.get("store_model"), str(c.get("station")), c.get("grid")), c)
+    scenarios = []
+    for c in first.values():
+        try:
+            scenarios.append(scenario_from_case(c))
+        except InputError:
+            pass
+    return configurations(scenarios)
+
+
 def _reusable(results: Path, cases: list[dict]) -> tuple[dict, dict, list[str]]:
     """The rows of a results file still valid for these cases (same name and fingerprint), each
     case's fingerprint, and the names whose recorded row is stale (inputs or models changed)."""
@@ -142,7 +159,7 @@ def run_sweep(cases: list[dict], out_dir, workers: int = 1, figures: bool = True
     try:
         # Every case in a fresh child of this process, which holds untouched models (forked
         # directly: a Pool with maxtasksperchild=1 idles ~0.1 s per case); see runner.stream.
-        with stream(_run_star, jobs, workers, executor) as rows:
+        with stream(_run_star, jobs, workers, executor, models=case_configurations(pending)) as rows:
             for row in rows:
                 text = {c: _fmt(row.get(c)) for c in RESULT_COLUMNS}
                 appender.add(text)
