@@ -56,6 +56,11 @@ def _fmt(v) -> str:
     return f"{v:g}".replace("-", "m").replace(".", "p") if isinstance(v, float) else str(v)
 
 
+def _short(key: str, value):
+    """A list value as a case name's suffix shows it: a grid database by its folder's name."""
+    return (Path(value).name or "default") if key == "grid" else value
+
+
 def seed_cases() -> list[dict]:
     """Seed Table 5.3 as sweep cases: the 64 conditions of storesep.trimming.seed, defaults filled in."""
     return [DEFAULTS | c for c in seed_table()]
@@ -123,7 +128,7 @@ def read_matrix(path) -> list[dict]:
         for combo in itertools.product(*lists.values()) if lists else [()]:
             case = dict(merged)
             case.update(zip(lists, combo))
-            suffix = "_".join(f"{k}{_fmt(v)}" for k, v in zip(lists, combo) if k != "name")
+            suffix = "_".join(f"{k}{_fmt(_short(k, v))}" for k, v in zip(lists, combo) if k != "name")
             case["name"] = f"{base}_{suffix}" if suffix else base
             cases.append(case)
     names = [c["name"] for c in cases]
