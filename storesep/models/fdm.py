@@ -9,6 +9,7 @@ from __future__ import annotations
 import contextlib
 import os
 import sys
+import tempfile
 from pathlib import Path
 
 os.environ.setdefault("JSBSIM_DEBUG", "0")  # the debug level is process-wide; set before loading
@@ -30,17 +31,22 @@ jsbsim.FGJSBBase().debug_lvl = 0
 
 
 @contextlib.contextmanager
-def stdout_to_stderr():
-    """What JSBSim prints to the C stdout while loading (warnings about a user's tables, banners)
-    goes to stderr: stdout is the command's own (its --json, its CSV)."""
+def jsbsim_messages():
+    """What JSBSim prints to the C stdout meanwhile (warnings about a user's tables, load errors),
+    kept off stdout, which is the command's own (its --json, its CSV). Yields a list that holds the
+    messages' lines afterwards; the caller puts them into its error, or on stderr."""
     sys.stdout.flush()
     saved = os.dup(1)
-    try:
-        os.dup2(2, 1)
-        yield
-    finally:
-        os.dup2(saved, 1)
-        os.close(saved)
+    lines: list[str] = []
+    with tempfile.TemporaryFile(mode="w+b") as sink:
+        try:
+            os.dup2(sink.fileno(), 1)
+            yield lines
+        finally:
+            os.dup2(saved, 1)
+            os.close(saved)
+            sink.seek(0)
+            lines += [ln.strip() for ln in sink.read().decode("utf-8", "replace").splitlines() if ln.strip()]
 
 
 def new_fdm(model: str, root=None, dt_s: float | None = None, planet=None, systems_dir=None) -> jsbsim.FGFDMExec:
@@ -59,17 +65,21 @@ def new_fdm(model: str, root=None, dt_s: float | None = None, planet=None, syste
         root = Path(root)
         aircraft_path = root / "aircraft"
         folder = aircraft_path / model
-    with stdout_to_stderr():
+    with jsbsim_messages() as said:
         fdm = jsbsim.FGFDMExec(str(root))
         fdm.set_debug_level(0)
         fdm.disable_output()
         fdm.set_aircraft_path(str(aircraft_path))
         if systems_dir is not None:
             fdm.set_systems_path(str(systems_dir))
-        if planet is not None and not fdm.load_planet(str(planet), False):
-            raise InputError(planet, "JSBSim could not load this planet file")
-        if not fdm.load_model(model):
-            raise InputError(folder, f"JSBSim could not load aircraft '{model}' (its messages are above)")
+        planet_ok = planet is None or fdm.load_planet(str(planet), False)
+        model_ok = planet_ok and fdm.load_model(model)
+    if not planet_ok:
+        raise InputError(planet, "JSBSim could not load this planet file: " + "; ".join(said[-3:]))
+    if not model_ok:
+        raise InputError(folder, f"JSBSim could not load aircraft '{model}': " + "; ".join(said[-4:]))
+    if said:  # warnings of a model that loaded: the user's to see, on stderr
+        print("\n".join(said), file=sys.stderr)
     if dt_s is not None:
         fdm.set_dt(dt_s)
     return fdm

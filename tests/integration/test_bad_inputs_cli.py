@@ -40,7 +40,7 @@ CASES = [
     ("trim-mach-inf", {}, ["trim", "--mach", "inf", "--altitude-ft", "10000"], "--mach"),
     ("trim-mach-5", {}, ["trim", "--mach", "5", "--altitude-ft", "10000"], "mach = 5"),
     ("trim-store-as-aircraft", {}, ["trim", "--aircraft", "eglin_store", "--mach", "0.8", "--altitude-ft", "10000"],
-     "not a trimmable aircraft"),
+     "could not load aircraft 'eglin_store'"),
     ("validate-dt-0", {}, ["validate", "eglin", "--dt-s", "0"], "--dt-s"),
     ("validate-dt-negative", {}, ["validate", "eglin", "--dt-s", "-0.001"], "--dt-s"),
     ("envelope-range-nan", {}, ["envelope", "--parameter", "nz", "--range", "nan", "2"], "--range"),
