@@ -133,11 +133,33 @@ def test_grid_off_leaves_only_inputs(store):
             p[f"storesep/aero/{c}-input"] = 0.0
 
 
-def test_committed_xml_is_built_from_shipped_database():
-    """The store's committed Systems/grid_aero.xml carries the shipped database's content hash."""
+def test_tables_flown_are_built_from_the_database_not_kept_in_the_store_folder():
+    """No grid tables in the store's folder; the cached tables station 7 flies carry the shipped
+    database's content hash."""
+    from storesep.models.configuration import choose_grid, grid_tables
+
+    assert not (AIRCRAFT_DIR / "eglin_store" / "Systems" / "grid_aero.xml").exists()
     db = load_database(SHIPPED)
-    text = (AIRCRAFT_DIR / "eglin_store" / "Systems" / "grid_aero.xml").read_text()
+    text = (grid_tables(choose_grid("f16", "7", "eglin_store"), "eglin_store") / "grid_aero.xml").read_text()
     assert f"grid.csv sha256 {db.csv_sha256}" in text
+
+
+def test_a_store_folder_with_its_own_tables_is_refused(tmp_path):
+    """Its own Systems/grid_aero.xml would be flown instead of the case's database: refused."""
+    import shutil
+
+    from storesep.errors import InputError
+    from storesep.models import library
+    from storesep.models.store import load_store
+
+    shutil.copytree(AIRCRAFT_DIR / "eglin_store", tmp_path / "eglin_store")
+    (tmp_path / "eglin_store" / "Systems" / "grid_aero.xml").write_text("<system/>")
+    library.set_user_dirs([tmp_path])
+    try:
+        with pytest.raises(InputError, match="would be flown instead"):
+            load_store("eglin_store")
+    finally:
+        library.set_user_dirs([])
 
 
 def test_theta_uses_this_steps_alpha_with_wind_and_rates(store):
