@@ -154,6 +154,8 @@ def _base_case(src, table) -> dict:
             raise InputError(src, f"[base]: '{k}' is a list; a Monte Carlo base is one case")
         case[k] = check_value(src, "[base]", k, v)  # the matrix's checks: keys, types, maneuvers
     case.setdefault("name", "base")
+    if case.get("grid"):
+        case["grid"] = str((Path(src).parent / case["grid"]).resolve())  # relative to the TOML's folder
     check_case(src, case)  # the whole case as a matrix's: name, the keys its manoeuvre reads, the models' data
     return case
 
