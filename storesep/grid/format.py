@@ -12,6 +12,7 @@ first as :class:`storesep.errors.InputError`).
 from __future__ import annotations
 
 import csv
+import gzip
 import hashlib
 import io
 import math
@@ -25,6 +26,8 @@ from storesep.coefficients import COEFFICIENTS
 from storesep.errors import InputError
 
 CSV_NAME = "grid.csv"
+# The same text gzip-compressed (a large database, as the shipped ones); a folder holds one or the other.
+CSV_GZ_NAME = "grid.csv.gz"
 META_NAME = "grid.toml"
 FORMAT_VERSION = 1
 
@@ -119,6 +122,27 @@ class Problems:
 
 def _sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def csv_file(folder) -> Path:
+    """The folder's grid table: grid.csv, or grid.csv.gz (InputError when it holds both)."""
+    folder = Path(folder)
+    plain, packed = folder / CSV_NAME, folder / CSV_GZ_NAME
+    if plain.is_file() and packed.is_file():
+        raise InputError(folder, f"holds both {CSV_NAME} and {CSV_GZ_NAME}: keep one")
+    return packed if packed.is_file() else plain
+
+
+def csv_bytes(path) -> bytes:
+    """The bytes of a grid table's CSV text, decompressed when the file is grid.csv.gz."""
+    path = Path(path)
+    data = path.read_bytes()
+    return gzip.decompress(data) if path.name.endswith(".gz") else data
+
+
+def csv_sha256(path) -> str:
+    """sha256 of the CSV text (the same for a database stored plain or gzip-compressed)."""
+    return hashlib.sha256(csv_bytes(path)).hexdigest()
 
 
 def _check_fade(meta: dict, meta_path: Path, problems: Problems) -> None:
@@ -228,17 +252,22 @@ def _parse_float(text: str) -> float | None:
 
 
 def read_database(path, problems: Problems | None = None) -> GridDatabase | None:
-    """Read and check a database folder (or its grid.csv); problems go to ``problems``.
+    """Read and check a database folder (or its grid.csv / grid.csv.gz); problems go to ``problems``.
 
     Returns the database, or None when a problem prevents building the grid.
     """
     problems = Problems() if problems is None else problems
     path = Path(path)
-    folder = path.parent if path.suffix.lower() == ".csv" else path
-    csv_path = path if path.suffix.lower() == ".csv" else folder / CSV_NAME
+    given_file = path.name.lower().endswith((".csv", ".csv.gz"))
+    folder = path.parent if given_file else path
     meta_path = folder / META_NAME
     if not folder.is_dir():
         problems.add(folder, "", "not a folder (expected data/grids/<name>/ with grid.csv and grid.toml)")
+        return None
+    try:
+        csv_path = path if given_file else csv_file(folder)
+    except InputError as exc:
+        problems.add(folder, "", exc.problem)
         return None
     meta = _read_meta(meta_path, problems)
     bps = _read_breakpoints(meta, meta_path, problems) if meta is not None else None
@@ -246,14 +275,15 @@ def read_database(path, problems: Problems | None = None) -> GridDatabase | None
         problems.add(csv_path, "", "grid file missing")
         return None
     try:
-        text = csv_path.read_text(encoding="utf-8")
-    except (UnicodeDecodeError, OSError) as exc:
+        raw = csv_bytes(csv_path)
+        text = raw.decode("utf-8")
+    except (UnicodeDecodeError, OSError, EOFError, gzip.BadGzipFile) as exc:
         problems.add(csv_path, "", f"cannot be read as UTF-8 text ({exc.__class__.__name__})")
         return None
     values = _read_rows(text, csv_path, bps, problems)
     if values is None or bps is None or meta is None or problems:
         return None
-    return GridDatabase(folder, meta, bps, values, _sha256(csv_path), _sha256(meta_path))
+    return GridDatabase(folder, meta, bps, values, hashlib.sha256(raw).hexdigest(), _sha256(meta_path))
 
 
 def _read_rows(text: str, csv_path: Path, bps, problems: Problems):
@@ -368,9 +398,11 @@ def load_database(path) -> GridDatabase:
     return db
 
 
-def write_database(folder, meta: dict, breakpoints: dict, values: dict, header_comments=(), digits: int | None = 7) -> Path:
-    """Write ``grid.csv`` and ``grid.toml`` into ``folder``; values rounded to ``digits`` significant digits
-    (None: exactly, the shortest text that reads back to the same double)."""
+def write_database(folder, meta: dict, breakpoints: dict, values: dict, header_comments=(), digits: int | None = 7,
+                   compress: bool = False) -> Path:
+    """Write ``grid.csv`` (``compress``: ``grid.csv.gz``, the same text, reproducible bytes) and
+    ``grid.toml`` into ``folder``; values rounded to ``digits`` significant digits (None: exactly,
+    the shortest text that reads back to the same double)."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     meta = dict(meta)
@@ -390,10 +422,15 @@ def write_database(folder, meta: dict, breakpoints: dict, values: dict, header_c
                            + [fmt.format(float(v[k]) + 0.0) for v in flat_vals]) + "\n")
     # Each file whole or not at all (temporary, then renamed): an interrupted write leaves the
     # folder's previous database, never half of one.
-    for file_name, text in ((CSV_NAME, out.getvalue()), (META_NAME, meta_text)):
+    csv_data = out.getvalue().encode("utf-8")
+    table, other = (CSV_GZ_NAME, CSV_NAME) if compress else (CSV_NAME, CSV_GZ_NAME)
+    if compress:
+        csv_data = gzip.compress(csv_data, compresslevel=9, mtime=0)
+    for file_name, data in ((table, csv_data), (META_NAME, meta_text.encode("utf-8"))):
         tmp = folder / f".{file_name}.tmp"
-        tmp.write_text(text, encoding="utf-8")
+        tmp.write_bytes(data)
         tmp.replace(folder / file_name)
+    (folder / other).unlink(missing_ok=True)  # one table a folder
     return folder
 
 

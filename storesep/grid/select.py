@@ -18,7 +18,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from storesep.errors import InputError
-from storesep.grid.format import CSV_NAME, META_NAME
+from storesep.grid.format import META_NAME, csv_file, csv_sha256
 
 
 @dataclass(frozen=True)
@@ -34,7 +34,7 @@ class GridChoice:
 
     def identity(self) -> dict:
         """What the flown tables depend on: the database's bytes and the reflection."""
-        return {"grid.csv": file_sha256(self.folder / CSV_NAME), "grid.toml": file_sha256(self.folder / META_NAME),
+        return {"grid.csv": file_sha256(csv_file(self.folder), csv_sha256), "grid.toml": file_sha256(self.folder / META_NAME),
                 "mirrored_for_station": self.station if self.mirrored else ""}
 
     def describe(self) -> str:
@@ -47,19 +47,16 @@ def _stamp(path: Path):
 
 
 @lru_cache(maxsize=64)
-def _sha256(path: str, stamp) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
+def _sha256(path: str, stamp, how) -> str:
+    return how(path) if how else hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
-def file_sha256(path) -> str:
-    """A file's sha256, hashed once a process while its size and mtime stay the same."""
+def file_sha256(path, how=None) -> str:
+    """A file's sha256 (``how(path)`` instead, e.g. of a table's CSV text), hashed once a process
+    while its size and mtime stay the same."""
     path = Path(path)
     try:
-        return _sha256(str(path.resolve()), _stamp(path))
+        return _sha256(str(path.resolve()), _stamp(path), how)
     except OSError as exc:
         raise InputError(path, f"cannot be read ({exc.strerror})") from None
 
@@ -89,8 +86,8 @@ def database_identity(folder) -> dict:
     """grid.toml [database] name, carrier, station and store of a database folder."""
     folder = Path(folder)
     meta = folder / META_NAME
-    if not folder.is_dir() or not meta.is_file() or not (folder / CSV_NAME).is_file():
-        raise InputError(folder, "not a grid database folder (expected grid.toml and grid.csv in it)")
+    if not folder.is_dir() or not meta.is_file() or not csv_file(folder).is_file():
+        raise InputError(folder, "not a grid database folder (expected grid.toml and grid.csv or grid.csv.gz in it)")
     return _identity(str(folder.resolve()), _stamp(meta))
 
 
@@ -98,7 +95,7 @@ def _candidates(folders) -> list[Path]:
     out = []
     for base in folders:
         if base.is_dir():
-            out += sorted(p for p in base.iterdir() if (p / META_NAME).is_file() and (p / CSV_NAME).is_file())
+            out += sorted(p for p in base.iterdir() if (p / META_NAME).is_file() and csv_file(p).is_file())
     return out
 
 

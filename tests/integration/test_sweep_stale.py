@@ -3,6 +3,7 @@ the case's inputs, the models' content and the storesep version hash to what the
 a plain re-run says how many cases it reused."""
 
 import csv
+import gzip
 import shutil
 
 from storesep.studies import fingerprint
@@ -71,6 +72,11 @@ def test_model_content_changes_the_fingerprint(tmp_path):
         fingerprint.model_folder_sha256.cache_clear()
         edited_store = fingerprint_of(case)
         assert edited_store != before
+        packed = tmp_path / "db" / "grid.csv.gz"
+        # Unpacked, the same text: the same database, the same fingerprint.
+        (tmp_path / "db" / "grid.csv").write_bytes(gzip.decompress(packed.read_bytes()))
+        packed.unlink()
+        assert fingerprint_of(case) == edited_store
         csv = tmp_path / "db" / "grid.csv"
         lines = csv.read_text().splitlines()
         lines[-1] = lines[-1].rsplit(",", 1)[0] + ",0.5"  # one CAT value of one point changed

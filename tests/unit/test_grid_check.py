@@ -273,3 +273,25 @@ def test_fade_decay_length_reaches_the_built_system(good_db, tmp_path):
     meta.write_text(meta.read_text() + "\n[fade]\ndecay_length_ft = 12.5\n")
     text = build(load_database(good_db), tmp_path / "out.xml").read_text()
     assert '<property value="12.5">storesep/grid/decay-ft</property>' in text
+
+
+def test_compressed_table_is_the_same_database(good_db, tmp_path):
+    """grid.csv.gz holds the same text: the same values and the same csv sha256 (what the tables'
+    cache and the fingerprint key on); a folder holding both files is refused in one line."""
+    import gzip
+    import shutil
+
+    from storesep.grid.format import load_database
+
+    plain = load_database(good_db)
+    packed_dir = tmp_path / "packed"
+    shutil.copytree(good_db, packed_dir)
+    (packed_dir / "grid.csv.gz").write_bytes(gzip.compress((packed_dir / "grid.csv").read_bytes(), mtime=0))
+    (packed_dir / "grid.csv").unlink()
+    packed = load_database(packed_dir)
+    assert packed.csv_sha256 == plain.csv_sha256
+    for c in COEFFICIENTS:
+        assert np.array_equal(packed.values[c], plain.values[c])
+    shutil.copyfile(good_db / "grid.csv", packed_dir / "grid.csv")
+    problems, _ = check_database(packed_dir)
+    assert len(problems) == 1 and "both" in problems[0] and "\n" not in problems[0]

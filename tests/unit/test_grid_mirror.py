@@ -5,6 +5,7 @@ level is not reflected. Checked through JSBSim (storesep aero's evaluation), not
 the mirror wrote, and on the numbers of grid.csv read back independently."""
 
 import csv
+import gzip
 
 import numpy as np
 import pytest
@@ -48,8 +49,8 @@ def test_mirrored_values_against_the_csv_read_apart():
     db = load_database(GRIDS_DIR / "f16_sta7_generic")
     m = mirrored(db, "3")
     assert list(m.breakpoints["y_ft"]) == sorted(-v for v in db.breakpoints["y_ft"])
-    with open(GRIDS_DIR / "f16_sta7_generic" / "grid.csv", newline="") as f:
-        rows = [r for r in csv.reader(line for line in f if not line.startswith("#"))]
+    text = gzip.decompress((GRIDS_DIR / "f16_sta7_generic" / "grid.csv.gz").read_bytes()).decode()
+    rows = [r for r in csv.reader(line for line in text.splitlines() if not line.startswith("#"))]
     head, body = rows[0], rows[1:]
     pick = body[:: max(1, len(body) // 300)]
     from storesep.grid.isolated_model import isolated
