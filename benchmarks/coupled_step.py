@@ -3,7 +3,7 @@ clearance, recording) as a ratio to the two bare JSBSim steps, measured in the s
 
     python benchmarks/coupled_step.py [SCENARIO.xml]
 
-Target (issue 5): ratio at most 2.0. The last line ends in the ratio.
+Target: ratio at most 2.0. The last line ends in the ratio.
 """
 
 import statistics

@@ -4,7 +4,7 @@ started as a new process from an empty temporary folder, process start and impor
 
     python benchmarks/main_job.py [EXTRA SWEEP ARGS...]
 
-Target (issue 14): at most 20 s on the 2-core machine (goal 10 s). The last line ends in the
+Target: at most 20 s on the 2-core machine (goal 10 s). The last line ends in the
 number of seconds; the CPU seconds (user + sys of the job and its children) are printed too,
 a measure the machine's other load moves less. ``--keep DIR`` copies the output folder to DIR (to look at the figures).
 """

@@ -1,4 +1,4 @@
-"""Wall time of the seed's 64-case sweep on 2 workers, without figures (issue 5 target: at most
+"""Wall time of the seed's 64-case sweep on 2 workers, without figures (target: at most
 10 s on the 2-core machine). The last line ends in the number of seconds.
 
     python benchmarks/seed_sweep.py

@@ -12,7 +12,7 @@ Per case (docs/release_and_clearance.md, "The carrier after release"):
   longer balanced by the store's weight plus the ejectors' reaction at its lateral arm, against
   Ixx after the release), and the roll-rate change it gives before a surface responds:
   (1) with an instantaneous surface (no actuator) and the FCS seeing the state one step late:
-  one step of pdot (the model before its actuators, issue 12);
+  one step of pdot (the model before its actuators);
   (2) the ejectors' roll impulse over the stroke alone, F arm t_stroke / Ixx (nothing reacting);
   (3) the actuator-limited floor, below which no control law can hold the peak: the aileron's
   actuator (aircraft/f16/Systems/controls.xml, TP-1538's: the lag and rate limit read back

@@ -89,7 +89,7 @@ def unit(col: str) -> str:
             return u
     return "text" if col not in ("nz", "ac_nz", "trim_nz") else "g"
 
-# The carrier mode and the criteria (storesep/release/carrier.py, criteria.py; issue 12).
+# The carrier mode and the criteria (storesep/release/carrier.py, criteria.py).
 MEANING.update({
     "carrier": "the aircraft after release: fcs (its flight-control system), prescribed (keeps its trimmed motion), open (trimmed controls held)",
     "criteria_window_ft": "the attitude criterion applies while the store CG is within this distance of its carriage position",
@@ -113,7 +113,7 @@ MEANING.update({
     "margin_separation_ft": "largest distance from carriage reached less the separation distance (> 0: separated)",
 })
 
-# Where the store's aerodynamics came from (storesep/release/gridzones.py; issue 11).
+# Where the store's aerodynamics came from (storesep/release/gridzones.py).
 MEANING.update({
     "time_in_grid_s": "time the store CG spent inside the grid database's x, y, z box (full interference increment)",
     "time_in_fade_s": "time outside the box while the increment fades out (grid.toml [fade] decay_length_ft)",

@@ -25,7 +25,7 @@ from storesep.clearance.boxes import Clearance
 # Parts whose least distances are this close (ft) are equally near: the minimum's part is then
 # the first of them in the parts' order. Adjacent boxes sharing an edge give distances equal to
 # ~9 digits (FCL's rounding, 1e-12 ft apart), and which is smaller flipped with trims 1e-12
-# apart (issue 14); 1e-9 ft is far below the boxes' resolution and far above that rounding.
+# apart; 1e-9 ft is far below the boxes' resolution and far above that rounding.
 TIE_FT = 1e-9
 
 

@@ -1,7 +1,7 @@
 """The sweep's envelope figure: every case as a cell, safe / unsafe / failed, with a metric that
 varies from case to case (CELL_METRIC: the store's largest pitch relative to the aircraft within
 the criteria window; the minimum miss distance is the own pylon's gap at the end of the stroke,
-0.24-0.29 ft in every seed case, issue 12); rows are the manoeuvre settings, columns the flight
+0.24-0.29 ft in every seed case); rows are the manoeuvre settings, columns the flight
 conditions."""
 
 from __future__ import annotations

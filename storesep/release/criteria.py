@@ -1,4 +1,4 @@
-"""The release's criteria and the metrics that tell cases apart (issue 12).
+"""The release's criteria and the metrics that tell cases apart.
 
 Three criteria, each with its margin (positive: met):
 - contact: no part of the aircraft (boxes scaled by the safety factors) touches the store's;

@@ -40,7 +40,7 @@ METHOD_BREAKPOINTS = {"mach": [0.85, 0.95], "x_ft": [-3.0, -2.0, -1.0, 0.0, 0.5]
 T_END_S = 0.5
 COMPARED_CASE = "M095_A0"  # the case the CFD 6-DOF trajectory belongs to
 ERROR_CHANNELS = ("x_ft", "y_ft", "z_ft", "psi_deg", "theta_deg", "phi_deg")
-# The issue's goal over 0-0.5 s (issue 11 item 5c), max |error| in the channel's unit.
+# The goal over 0-0.5 s set when the method was validated: max |error| in the channel's unit.
 GOAL = {"x_ft": 1.0, "y_ft": 0.5, "z_ft": 0.75, "psi_deg": 4.0, "theta_deg": 4.0, "phi_deg": 6.0}
 DATABASE_NAME = "grid_eglin_method"
 

@@ -1,4 +1,4 @@
-"""Carrier modes after release (issue 12): the F-16's flight-control system holds the trim and
+"""Carrier modes after release: the F-16's flight-control system holds the trim and
 the released aircraft, the prescribed carrier keeps its trimmed motion, the open carrier rolls
 away; the carriage before the release is the same in all three."""
 
@@ -86,7 +86,7 @@ def test_fcs_holds_bank_and_roll_rate_after_release(released, case):
     t, nz = r.column("t_s"), r.column("ac_nz")
     nz_ref = r.info["fdms"][0]["storesep/fcs/nz-ref-g"]
     assert np.abs(nz[t > 0.05] - nz_ref).max() < 0.5  # after the ejectors' push
-    # open loop the trimmed aileron rolls it away (issue 12: 24-139 deg in the first second)
+    # open loop the trimmed aileron rolls it away (24-139 deg in the first second)
     assert abs(released[(case, "open")].metrics["ac_bank_change_1s_deg"]) > 10.0
 
 

@@ -1,4 +1,4 @@
-"""Criteria that discriminate and the metrics that tell cases apart (issue 12): a must-fail
+"""Criteria that discriminate and the metrics that tell cases apart: a must-fail
 case for each criterion, the reason naming the first to fail and when, safety factors global
 and per part, and the metrics in results and summary."""
 

@@ -1,4 +1,4 @@
-"""Other stores on the aircraft (issue 12): a loadout's weights in the trim and the aircraft's
+"""Other stores on the aircraft: a loadout's weights in the trim and the aircraft's
 mass, its boxes in the clearance, bad loadouts refused."""
 
 import pytest

@@ -1,4 +1,4 @@
-"""The stroke ends whichever way the store moves (issue 12): with a negative or zero ejector
+"""The stroke ends whichever way the store moves: with a negative or zero ejector
 force it is over once the store has left the rack's travel, and the own pylon counts from then."""
 
 import pytest
@@ -13,7 +13,7 @@ SEED = SCRIPTS_DIR / "seed"
 
 @pytest.mark.parametrize("name", ["seed_cruise_m080_h10k", "seed_pullup_m080_h10k_nz7"])
 def test_reversed_ejectors_end_the_stroke_and_the_own_pylon_counts(name):
-    # Drawn toward the rack, the store never reaches the stroke; before issue 12 the stroke
+    # Drawn toward the rack, the store never reaches the stroke; before the criteria and FCS review the stroke
     # never ended, the pylon never counted, and the 7 g pull-up was flagged only at 0.112 s
     # against the wing. Now the stroke is over as the store moves toward the rack, and the
     # pylon it overlaps in carriage is the contact, within the first steps.

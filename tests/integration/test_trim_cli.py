@@ -1,6 +1,6 @@
 """Pins the ``storesep trim`` command: one JSON object with the issue's fields; impossible
 requests (Mach 0.2 at 9 g; gamma 89 deg; 90 kft) end ``failed`` with a reason, a non-zero exit
-code and no traceback; bad input is one line and exit 2 (issue 3)."""
+code and no traceback; bad input is one line and exit 2."""
 
 import json
 import subprocess

@@ -2,7 +2,7 @@
 gamma +-5/+-10 deg, pull-up Nz 2..7, turn phi 15..75 deg) trims on aircraft/f16 as ``trimmed``
 or ``instantaneous``, with |u-dot, v-dot, w-dot| < 0.01 ft/s^2 (u-dot excepted when
 instantaneous) and |p-dot, q-dot, r-dot| < 0.001 rad/s^2, and a trimmed condition flown open
-loop for 3 s drifts less than 0.2 deg in flight-path angle and bank (issue 3, "Checks").
+loop for 3 s drifts less than 0.2 deg in flight-path angle and bank ("Checks").
 
 Limits are the issue's. Pull-ups are no steady flight: the path steepens at the trimmed q, the
 speed falls under gravity (20 ft/s in 3 s at Nz 5) and gamma leaves gamma0 + q0 t by up to

@@ -1,4 +1,4 @@
-"""Two-way coupling (issue 6): the store's weight in the trim and its removal at release, the
+"""Two-way coupling: the store's weight in the trim and its removal at release, the
 ejectors' reaction on the aircraft, and the aircraft's response."""
 
 import numpy as np
@@ -13,7 +13,7 @@ CRUISE = SCRIPTS_DIR / "seed" / "seed_cruise_m080_h10k.xml"
 
 @pytest.fixture(scope="module")
 def runs():
-    # The open carrier (issue 12): the aircraft's own response to the release, no FCS.
+    # The open carrier: the aircraft's own response to the release, no FCS.
     base = read_scenario(CRUISE).with_(run_time_s=1.0, carrier="open")
     return {(cpl, sta): run_release(base.with_(coupling=cpl, station=sta))
             for cpl in ("two-way", "seed") for sta in ("7", "3")}

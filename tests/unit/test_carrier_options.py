@@ -1,4 +1,4 @@
-"""The carrier mode as an input (issue 12): <options carrier> in a scenario, ``carrier`` in a
+"""The carrier mode as an input: <options carrier> in a scenario, ``carrier`` in a
 sweep TOML; bad values refused with the file and the field named; results carry it."""
 
 import pytest

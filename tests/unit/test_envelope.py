@@ -69,9 +69,9 @@ def test_real_search_brackets_a_release_boundary(tmp_path, carrier, bracket, cri
     unsafe with the reported criterion. Regression (saved output, not computed by hand): the
     push-over boundary lies in [0.4375, 0.625] g with the open carrier (it rolls away from the
     store; the unsafe end's store meets the right ventral fin at the end of the run) and in
-    [0.25, 0.4375] g with the FCS flying the aircraft through its surface actuators (issue 12;
+    [0.25, 0.4375] g with the FCS flying the aircraft through its surface actuators (the criteria and FCS review;
     it fails the 32.8 ft separation criterion). History of the FCS bracket, each a physics
-    change: [0.0625, 0.25] g before the buoyancy term (issue 11), [0.25, 0.4375] with it,
+    change: [0.0625, 0.25] g before the buoyancy term, [0.25, 0.4375] with it,
     [0.0625, 0.25] (unsafe end: contact with pylon_6) with the retuned FCS without actuators,
     [0.25, 0.4375] with the actuators. The open carrier's unsafe end went from "not separated"
     to the fin contact with the buoyancy term (the carriage CN at aoa 0 grew 0.15 -> 0.29)."""

@@ -1,7 +1,7 @@
 """Placing the store and reading its pose back; the carriage state of a rotating aircraft.
 
 The relative pose must come back within 1e-6 ft and 1e-6 deg for a rolled, pitched, turning
-aircraft (issue 5); the carriage-point velocity is checked against v + w x r computed by hand.
+aircraft; the carriage-point velocity is checked against v + w x r computed by hand.
 """
 
 import numpy as np

@@ -1,7 +1,7 @@
 """The store's 6-DOF against the public Eglin CFD trajectory: replaying the CFD's own pressure
 loads (no damping: CFD loads hold the rate effects) plus gravity and the ejectors.
 
-Tolerances (max |error| over 0-0.5 s) are issue 2's: x 0.3 ft, y 0.05 ft, z 0.3 ft, yaw 0.6 deg,
+Tolerances (max |error| over 0-0.5 s) are the validation goal's: x 0.3 ft, y 0.05 ft, z 0.3 ft, yaw 0.6 deg,
 pitch 2.5 deg, roll 4.0 deg. An independent rigid-body integration reaches x 0.15, y 0.01,
 z 0.23 ft, yaw 0.43, pitch 2.0, roll 3.5 deg (data/reference/eglin/README.md).
 """

@@ -1,6 +1,6 @@
 """Pins: JSBSim's body-axis force and moment coefficients of aircraft/f16 and aircraft/f16_lofi
 equal an independent numpy evaluation of the published build-up equations within 1e-6, at 600
-random states inside the tables' range per model, CG anywhere in 0.20..0.45 cbar (issue 3,
+random states inside the tables' range per model, CG anywhere in 0.20..0.45 cbar (the trim work,
 "Cross-implementation").
 
 Reference: tests/f16_buildup_numpy.py, which reads the source CSVs in data/reference/f16/ itself

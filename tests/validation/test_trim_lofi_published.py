@@ -1,6 +1,5 @@
 """Pins: the low-fi twin (aircraft/f16_lofi) trimmed by ``storesep.trimming.solve`` reproduces the published
-Stevens & Lewis trims: alpha within 0.05 deg, elevator within 0.1 deg, throttle within 0.005
-(issue 3).
+Stevens & Lewis trims: alpha within 0.05 deg, elevator within 0.1 deg, throttle within 0.005.
 
 Reference numbers: data/reference/f16/trim_targets_published.csv, i.e. Stevens, Lewis & Johnson,
 Aircraft Control and Simulation, 3rd ed., Table 3.6-2 (p. 193, 16 wings-level speeds, sea level,

@@ -43,7 +43,7 @@
   <property value="0.0">storesep/fcs/phi-ref-rad</property>
   <property value="0.0">storesep/fcs/beta-ref-rad</property>
   <!-- Gains (deg of surface per unit error), tuned on this model at Mach 0.8-0.9, 10-20 kft
-       (issue 12: Kq 25 to 50, the roll schedule added; with the actuators the roll loop of
+       (Kq 25 to 50, the roll schedule added; with the actuators the roll loop of
        Kp 70, Kip 350, bank 5 went into a growing rate-limited oscillation, so Kp 30, Kip 15,
        bank 2: the largest integral that stays damped in every seed case, Kip 30-45 cycling
        at Mach 0.8-0.9, 20 kft; measured in docs/f16_and_trim.md "The flight-control system"). -->
