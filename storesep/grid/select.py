@@ -37,9 +37,6 @@ class GridChoice:
         return {"grid.csv": file_sha256(csv_file(self.folder), csv_sha256), "grid.toml": file_sha256(self.folder / META_NAME),
                 "mirrored_for_station": self.station if self.mirrored else ""}
 
-    def describe(self) -> str:
-        return f"{self.name}" + (f" (station {self.own_station}, mirrored for {self.station})" if self.mirrored else "")
-
 
 def _stamp(path: Path):
     st = path.stat()
@@ -91,12 +88,11 @@ def database_identity(folder) -> dict:
     return _identity(str(folder.resolve()), _stamp(meta))
 
 
-def _candidates(folders) -> list[Path]:
-    out = []
-    for base in folders:
-        if base.is_dir():
-            out += sorted(p for p in base.iterdir() if (p / META_NAME).is_file() and csv_file(p).is_file())
-    return out
+def _candidates(base: Path) -> list[Path]:
+    """The database folders directly in ``base``."""
+    if not base.is_dir():
+        return []
+    return sorted(p for p in base.iterdir() if (p / META_NAME).is_file() and csv_file(p).is_file())
 
 
 def named(folder, carrier: str, station: str, mirror: str | None, store: str, src) -> GridChoice:
@@ -120,13 +116,13 @@ def default(folders, carrier: str, station: str, mirror: str | None, store: str,
         if want is None:
             continue
         for base in folders:
-            hits = [p for p in _candidates([base])
-                    if (lambda i: (i["carrier"], i["station"], i["store"]) == (carrier, want, store))(database_identity(p))]
+            idents = {p: database_identity(p) for p in _candidates(base)}
+            hits = [p for p, i in idents.items() if (i["carrier"], i["station"], i["store"]) == (carrier, want, store)]
             if len(hits) > 1:
                 raise InputError(src, f"station '{station}': {len(hits)} grid databases for ({carrier}, station {want}, "
                                       f"{store}) in {base} ({', '.join(p.name for p in hits)}); name one with grid=")
             if hits:
-                return GridChoice(hits[0].resolve(), database_identity(hits[0])["name"], station, want, want != station)
+                return GridChoice(hits[0].resolve(), idents[hits[0]]["name"], station, want, want != station)
     mirror_text = f" or its mirror '{mirror}'" if mirror else ""
     raise InputError(src, f"station '{station}': no grid database for carrier '{carrier}', store '{store}' at this "
                           f"station{mirror_text} in {', '.join(str(f) for f in folders)} (name one with grid=)")

@@ -11,7 +11,6 @@ comes last. A model is the first folder of its name on the path. Core module: no
 from __future__ import annotations
 
 import os
-from functools import lru_cache
 from pathlib import Path
 
 from storesep.errors import InputError
@@ -32,11 +31,10 @@ def set_user_dirs(dirs, src="--models") -> None:
             raise InputError(src, f"'{d}': no such folder (expected a folder of model folders <name>/<name>.xml)")
         out.append(p.resolve())
     _user_dirs = tuple(out)
-    model_dir.cache_clear()
 
 
 def user_dirs() -> tuple[str, ...]:
-    """The user's folders as given (``--models`` then the environment), for a worker to set again."""
+    """The user's folders, absolute: ``--models`` then the environment's."""
     env = [Path(p).expanduser().resolve() for p in os.environ.get(ENV_VAR, "").split(os.pathsep) if p.strip()]
     return tuple(str(p) for p in (*_user_dirs, *env))
 
@@ -51,13 +49,19 @@ def grid_folders() -> list[Path]:
     return [p / GRIDS_SUBDIR for p in search_path()[:-1]] + [GRIDS_DIR]
 
 
-@lru_cache(maxsize=None)
+_FOUND: dict[tuple, Path] = {}
+
+
 def _find(name: str, path: tuple[Path, ...]) -> Path | None:
-    for folder in path:
-        candidate = folder / name
-        if (candidate / f"{name}.xml").is_file():
-            return candidate
-    return None
+    """The first ``<folder>/<name>/<name>.xml`` on ``path``; a hit is kept for the process (a miss
+    is looked up again: the user may create the folder meanwhile)."""
+    key = (name, path)
+    if key not in _FOUND:
+        for folder in path:
+            if (folder / name / f"{name}.xml").is_file():
+                _FOUND[key] = folder / name
+                break
+    return _FOUND.get(key)
 
 
 def model_dir(name: str, src="model") -> Path:
@@ -72,10 +76,3 @@ def model_dir(name: str, src="model") -> Path:
                               f"add a folder with --models DIR or ${ENV_VAR})")
     return found
 
-
-model_dir.cache_clear = _find.cache_clear  # set_user_dirs changes what a name resolves to
-
-
-def model_file(name: str, filename: str, src="model") -> Path:
-    """A file of model ``name``'s folder (e.g. ``geometry.toml``); it need not exist."""
-    return model_dir(name, src) / filename

@@ -289,10 +289,6 @@ def _release_settings(path, ss, aircraft: str) -> dict:
     except InputError as exc:
         raise InputError(path, f"<store model='{store_model}'>: {exc.problem}") from None
     station = store.get("station", DEFAULTS["station"]) if store is not None else DEFAULTS["station"]
-    try:
-        check_station(aircraft, station)
-    except InputError as exc:
-        raise InputError(path, f"<store station='{station}'>: {exc.problem}") from None
     grid = store.get("grid", "") if store is not None else ""
     if grid:
         grid = str((path.parent / grid).resolve())  # relative to the scenario's folder
@@ -319,25 +315,14 @@ def _release_settings(path, ss, aircraft: str) -> dict:
 
 
 def check_grid(src, aircraft: str, station: str, store: str, grid: str, what: str) -> None:
-    """InputError (naming ``src`` and ``what``) unless the case has a grid database for its station."""
+    """InputError (naming ``src`` and ``what``) unless the carrier has the station and the case a
+    grid database for it."""
     from storesep.models.configuration import choose_grid
 
     try:
         choose_grid(aircraft, str(station), store, grid, src)
     except InputError as exc:
         raise InputError(src, f"{what}: {exc.problem}") from None
-
-
-def check_station(aircraft: str, station) -> None:
-    """InputError unless the aircraft's geometry (<aircraft folder>/geometry.toml) has the station."""
-    geometry = model_dir(aircraft) / "geometry.toml"
-    if geometry.is_file():
-        from storesep.models.geometry import load_geometry
-
-        try:
-            load_geometry(geometry).station(str(station))
-        except InputError as exc:
-            raise InputError(geometry, f"station '{station}': {exc.problem}") from None
 
 
 def _check_storesep_element(path, ss) -> None:

@@ -19,8 +19,7 @@ from storesep.release.scenario import DEFAULTS as SCENARIO_DEFAULTS
 from storesep.release.carrier import CARRIERS
 from storesep.models.loadout import parse as parse_loadout
 from storesep.release.criteria import part_factors
-from storesep.release.scenario import (CRITERIA_FLOATS, COUPLINGS, CUTOFFS, MANEUVERS, STORE_RATES, Scenario, check_grid,
-                                       check_station)
+from storesep.release.scenario import CRITERIA_FLOATS, COUPLINGS, CUTOFFS, MANEUVERS, STORE_RATES, Scenario, check_grid
 from storesep.trimming.solve import TrimCondition
 from storesep.trimming.seed import seed_table
 
@@ -190,7 +189,6 @@ def scenario_from_case(case: dict) -> Scenario:
     cond = trim_condition(case)
     station = str(case.get("station", DEFAULTS["station"]))
     store = case.get("store_model") or DEFAULTS["store_model"]
-    check_station(aircraft, station)
     grid = case.get("grid") or ""
     check_grid(name, aircraft, station, store, grid, f"grid '{grid}'" if grid else f"station '{station}'")
     run = case.get("run_time_s", DEFAULTS["run_time_s"])
