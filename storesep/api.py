@@ -79,7 +79,7 @@ def run_release(scenario: Scenario) -> ReleaseOutcome:
 def _sweep_cases(cases) -> list[dict]:
     """Sweep cases from "seed", a matrix TOML path or a list of case dicts (checked as a
     matrix's [[cases]] entries are, the matrix defaults filled in)."""
-    from storesep.studies.cases import DEFAULTS, check_value, read_matrix, seed_cases
+    from storesep.studies.cases import DEFAULTS, check_value, grid_paths, read_matrix, seed_cases
 
     if isinstance(cases, (str, os.PathLike)):
         return seed_cases() if cases == "seed" else read_matrix(cases)
@@ -92,10 +92,7 @@ def _sweep_cases(cases) -> list[dict]:
         lists = [k for k, v in case.items() if isinstance(v, list)]
         if lists:
             raise InputError(src, f"{where}: {lists} are lists: one case per dict (a matrix TOML expands lists)")
-        checked = {k: check_value(src, where, k, v) for k, v in case.items()}
-        if checked.get("grid"):
-            checked["grid"] = str(Path(checked["grid"]).resolve())  # relative to the working folder
-        out.append(DEFAULTS | checked)
+        out.append(DEFAULTS | grid_paths(Path.cwd(), {k: check_value(src, where, k, v) for k, v in case.items()}))
     names = [c["name"] for c in out]
     if not out or len(set(names)) != len(names):
         raise InputError(src, "expected at least one case, each with its own name" + (f", got {names}" if out else ""))

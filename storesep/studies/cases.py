@@ -98,11 +98,12 @@ def check_value(src, where, key, value):
     return out if isinstance(value, list) else out[0]
 
 
-def _grid_paths(matrix_path: Path, table: dict) -> dict:
-    """A table's grid folders (one or a list) made absolute, relative to the matrix file's folder."""
-    if "grid" in table:
+def grid_paths(base_folder, table: dict) -> dict:
+    """A case table's grid folders (one or a list) made absolute, a relative one taken from
+    ``base_folder`` (the matrix's or scenario's folder, the working folder for the API); "" stays."""
+    if table.get("grid"):
         g = table["grid"]
-        absolute = [str((matrix_path.parent / v).resolve()) if v else "" for v in (g if isinstance(g, list) else [g])]
+        absolute = [str((Path(base_folder) / v).resolve()) if v else "" for v in (g if isinstance(g, list) else [g])]
         table["grid"] = absolute if isinstance(g, list) else absolute[0]
     return table
 
@@ -113,14 +114,14 @@ def read_matrix(path) -> list[dict]:
     unknown = set(doc) - {"defaults", "cases"}
     if unknown:
         raise InputError(path, f"unknown table(s) {sorted(unknown)}: expected [defaults] and [[cases]]")
-    defaults = _grid_paths(path, {k: check_value(path, "[defaults]", k, v) for k, v in doc.get("defaults", {}).items()})
+    defaults = grid_paths(path.parent, {k: check_value(path, "[defaults]", k, v) for k, v in doc.get("defaults", {}).items()})
     tables = doc.get("cases", [])
     if not isinstance(tables, list) or not tables:
         raise InputError(path, "no [[cases]] table")
     cases = []
     for i, tab in enumerate(tables):
         where = f"[[cases]] number {i + 1}"
-        entries = _grid_paths(path, {k: check_value(path, where, k, v) for k, v in tab.items()})
+        entries = grid_paths(path.parent, {k: check_value(path, where, k, v) for k, v in tab.items()})
         merged = DEFAULTS | defaults | entries
         lists = {k: v for k, v in merged.items() if isinstance(v, list)}
         base = merged.get("name") or f"case{i + 1}"

@@ -42,7 +42,7 @@ from pathlib import Path
 
 import numpy as np
 
-from storesep.studies.cases import DEFAULTS, check_case, check_value
+from storesep.studies.cases import DEFAULTS, check_case, check_value, grid_paths
 from storesep.errors import InputError
 from storesep.io.tomlfile import read_toml
 from storesep.coefficients import COEFFICIENTS
@@ -154,8 +154,7 @@ def _base_case(src, table) -> dict:
             raise InputError(src, f"[base]: '{k}' is a list; a Monte Carlo base is one case")
         case[k] = check_value(src, "[base]", k, v)  # the matrix's checks: keys, types, maneuvers
     case.setdefault("name", "base")
-    if case.get("grid"):
-        case["grid"] = str((Path(src).parent / case["grid"]).resolve())  # relative to the TOML's folder
+    grid_paths(Path(src).parent, case)
     check_case(src, case)  # the whole case as a matrix's: name, the keys its manoeuvre reads, the models' data
     return case
 
