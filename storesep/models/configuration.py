@@ -34,6 +34,11 @@ def choose_grid(carrier: str, station: str, store: str, grid: str = "", src="cas
     return select.default(grid_folders(), carrier, str(station), mirror, store, src)
 
 
+def scenario_grid(scn) -> select.GridChoice:
+    """The database a Scenario's store flies (its carrier, station, store and named grid)."""
+    return choose_grid(scn.aircraft, scn.station, scn.store_model, scn.grid, scn.source)
+
+
 def store_xml(store: str) -> Path:
     return model_dir(store) / f"{store}.xml"
 

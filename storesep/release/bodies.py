@@ -13,7 +13,7 @@ from storesep.models.fdm import Props, new_fdm
 from storesep.models.geometry import CarrierGeometry, Station, load_geometry
 from storesep.models.loadout import set_point_masses
 from storesep.models.store import MassProperties, load_store, mass_properties
-from storesep.models.configuration import choose_grid, grid_tables
+from storesep.models.configuration import grid_tables, scenario_grid
 from storesep.models.library import model_dir
 from storesep.parallel import pristine
 from storesep.release.record import BODY, BODY_PROPERTIES
@@ -81,8 +81,7 @@ class Store:
 
 def store_tables(scn: Scenario):
     """The folder of the grid tables the scenario's store flies at its station (built on first use)."""
-    choice = choose_grid(scn.aircraft, scn.station, scn.store_model, scn.grid, scn.source)
-    return grid_tables(choice, scn.store_model)
+    return grid_tables(scenario_grid(scn), scn.store_model)
 
 
 def new_store(scn: Scenario) -> Store:

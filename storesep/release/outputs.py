@@ -28,9 +28,9 @@ def _clean(v):
 def grid_database(scn) -> dict:
     """The grid database the store flew: its name, its own station, whether it was reflected for
     the case's station, its files' sha256 (no folder: the same summary wherever it is installed)."""
-    from storesep.models.configuration import choose_grid
+    from storesep.models.configuration import scenario_grid
 
-    choice = choose_grid(scn.aircraft, scn.station, scn.store_model, scn.grid, scn.source)
+    choice = scenario_grid(scn)
     ident = choice.identity()
     return {"name": choice.name, "station": choice.own_station, "mirrored": choice.mirrored,
             "grid_csv_sha256": ident["grid.csv"], "grid_toml_sha256": ident["grid.toml"]}

@@ -187,11 +187,11 @@ def _guard(out: Path, cfg: MonteCarloConfig, nominal: Nominal) -> None:
 
     path = out / "montecarlo_config.json"
     scn = base_scenario(cfg)
-    from storesep.models.configuration import choose_grid
+    from storesep.models.configuration import scenario_grid
     from storesep.models.library import model_dir
 
     models = {m: model_folder_sha256(str(model_dir(m))) for m in sorted({scn.aircraft, scn.store_model})}
-    models["grid"] = choose_grid(scn.aircraft, scn.station, scn.store_model, scn.grid, scn.source).identity()
+    models["grid"] = scenario_grid(scn).identity()
     doc = {"storesep_version": __version__, "config_sha256": cfg.digest(), "models_sha256": models,
            "source": cfg.source, "seed": cfg.seed,
            "n": cfg.n, "dt_s": cfg.dt_s, "dispersions": [{"input": d.name, "dist": d.dist, **d.params}

@@ -95,11 +95,11 @@ def _run_star(args):
 def fingerprint_of(case: dict) -> str:
     """The case's fingerprint over the models and the grid database it flies (its inputs alone where
     it is unflyable: a failed row is recomputed whenever they change)."""
-    from storesep.models.configuration import choose_grid
+    from storesep.models.configuration import scenario_grid
 
     try:
         scn = scenario_from_case(case)
-        grid = choose_grid(scn.aircraft, scn.station, scn.store_model, scn.grid, scn.source).identity()
+        grid = scenario_grid(scn).identity()
     except InputError:
         return case_fingerprint(case, ())
     return case_fingerprint(case, (scn.aircraft, scn.store_model), grid)
