@@ -85,6 +85,10 @@ class Clearance:
         self._part_objs = [fcl.CollisionObject(_convex(p), _transform(p.parent_to_box.T, p.center_ft)) for p in parts]
         self._store_objs = [fcl.CollisionObject(_convex(b), fcl.Transform()) for b in self.store_boxes]
         self._dreq = fcl.DistanceRequest(enable_signed_distance=True, enable_nearest_points=False)
+        # The queries' distance is fcl.distance's return value; the result object passed in is
+        # only where python-fcl also stores a new minimum, with its nearest points and objects
+        # turned into Python ones. One that starts at -inf is never lowered, so that is skipped.
+        self._sink = fcl.DistanceResult(-math.inf)
         # For pruning: each part box (centre, rotation, half extents) against the sphere that holds
         # the store's boxes about its CG.
         self._part_c = np.array([p.center_ft for p in parts])
@@ -131,15 +135,14 @@ class Clearance:
 
     def _pair_distance(self, i: int, j: int) -> float:
         """Signed distance of store box j to part i at the placed pose (ft)."""
-        return float(fcl.distance(self._store_objs[j], self._part_objs[i], self._dreq, fcl.DistanceResult()))
+        return float(fcl.distance(self._store_objs[j], self._part_objs[i], self._dreq, self._sink))
 
     def part_distance(self, i: int) -> float:
         """Signed distance of the store (its nearest box) to part i at the placed pose."""
-        obj, req, distance, result = self._part_objs[i], self._dreq, fcl.distance, fcl.DistanceResult
-        # A new result per query: a reused DistanceResult keeps the minimum ever seen.
+        obj, req, distance, sink = self._part_objs[i], self._dreq, fcl.distance, self._sink
         best = np.inf
         for so in self._store_objs:
-            d = distance(so, obj, req, result())
+            d = distance(so, obj, req, sink)
             if d < best:
                 best = d
         return float(best)
@@ -165,7 +168,7 @@ class Clearance:
         n_boxes = bounds.shape[1]
         flat = bounds.ravel()
         lower = flat.tolist()
-        obj, store, req, distance, result = self._part_objs, self._store_objs, self._dreq, fcl.distance, fcl.DistanceResult
+        obj, store, req, distance, sink = self._part_objs, self._store_objs, self._dreq, fcl.distance, self._sink
         best, best_i = math.inf, -1
         for pair in np.argsort(flat, kind="stable").tolist():
             if lower[pair] >= best:
@@ -173,7 +176,7 @@ class Clearance:
             i, j = divmod(pair, n_boxes)
             if skip and self.parts[i].name in skip:
                 continue
-            d = float(distance(store[j], obj[i], req, result()))
+            d = float(distance(store[j], obj[i], req, sink))
             if d < best:
                 best, best_i = d, i
         return PartDistance(self.parts[best_i].name if best_i >= 0 else "", best)
