@@ -67,18 +67,34 @@ def minimum_over(clearance: Clearance, r_cg_a_ft: np.ndarray, a_to_s: np.ndarray
     ``first_step`` on. Poses per step: store CG in aircraft body axes (n, 3), aircraft-to-store
     matrices (n, 3, 3); relative speed (ft/s) and rate (rad/s) magnitudes (n,) as the flight's
     monitor was told them. ``distances``: the exact distances at these poses, shared by the
-    replays of one release (None: a new one)."""
+    replays of one release (None: a new one; ``Replays`` keeps them, and the replays' results)."""
     if distances is None:
         distances = PoseDistances(clearance, r_cg_a_ft, a_to_s)
+    return _replay(clearance, _Track(r_cg_a_ft, v_mag_fps, w_mag_rad_s), dt_s, parts, first_step, distances)
+
+
+class _Track:
+    """A release's poses as the replays step through them: store CGs (n, 3) and as one flat list
+    of 3 per step (``next_look``'s), the rows as tuples, the speeds and rates as lists."""
+
+    def __init__(self, r_cg_a_ft, v_mag_fps, w_mag_rad_s):
+        r = np.asarray(r_cg_a_ft, float)
+        self.flat = r.ravel().tolist()
+        self.rows = [tuple(self.flat[3 * k:3 * k + 3]) for k in range(len(r))]
+        self.v = np.asarray(v_mag_fps, float).tolist()
+        self.w = np.asarray(w_mag_rad_s, float).tolist()
+
+
+def _replay(clearance: Clearance, track: _Track, dt_s: float, parts, first_step: int,
+            distances: PoseDistances) -> Minimum:
     mon = ClearanceMonitor(clearance)
     for i in range(len(clearance.parts)):
         if i not in parts:
             mon.skip_part(i)
-    best_k = -1
-    r_cg_a_ft = np.asarray(r_cg_a_ft, float)
-    for k in _looks(mon, np.asarray(v_mag_fps, float).tolist(), np.asarray(w_mag_rad_s, float).tolist(), dt_s,
-                    first_step, r_cg_a_ft):
-        _, fell = mon.check(r_cg_a_ft[k], a_to_s[k], distances.at(k))
+    best_k, rows, at = -1, track.rows, distances.at
+    for k in _looks(mon, track.v, track.w, dt_s, first_step, track.flat):
+        # The exact distances come from ``distances``: the pose's matrix is not needed here.
+        _, fell = mon.check(rows[k], None, at(k))
         if fell:
             best_k = k
     if best_k < 0 or not math.isfinite(mon.min_distance_ft):
@@ -86,14 +102,39 @@ def minimum_over(clearance: Clearance, r_cg_a_ft: np.ndarray, a_to_s: np.ndarray
     return Minimum(float(mon.min_distance_ft), clearance.parts[mon.min_part].name, best_k)
 
 
-def _looks(mon: ClearanceMonitor, v_mag_fps: list, w_mag_rad_s: list, dt_s: float, k: int, r_cg_a_ft: np.ndarray):
+class Replays:
+    """The minima replays of one flown release: its poses (as ``minimum_over`` takes them), the
+    exact distances they share (``distances``, a PoseDistances) and each replay's result, kept
+    by its parts and first step: the criteria ask for some replays more than once (the parts
+    but the own pylon from the stroke's end, and the own pylon alone from there), and a replay
+    of the same parts from the same step over the same poses looks at the same steps."""
+
+    def __init__(self, clearance: Clearance, r_cg_a_ft: np.ndarray, a_to_s: np.ndarray, v_mag_fps: np.ndarray,
+                 w_mag_rad_s: np.ndarray, dt_s: float):
+        self.clearance = clearance
+        self.dt_s = dt_s
+        self.distances = PoseDistances(clearance, r_cg_a_ft, a_to_s)
+        self._track = _Track(r_cg_a_ft, v_mag_fps, w_mag_rad_s)
+        self._done: dict[tuple, Minimum] = {}
+
+    def minimum(self, parts, first_step: int = 0) -> Minimum:
+        """``minimum_over`` these poses: the least distance over ``parts`` from ``first_step`` on."""
+        key = (frozenset(parts), first_step)
+        got = self._done.get(key)
+        if got is None:
+            got = self._done[key] = _replay(self.clearance, self._track, self.dt_s, key[0], first_step,
+                                            self.distances)
+        return got
+
+
+def _looks(mon: ClearanceMonitor, v_mag_fps: list, w_mag_rad_s: list, dt_s: float, k: int, r_cg_flat: list):
     """The steps from k on at which the monitor must look with an exact query, the monitor
     told the travel up to each and the looks its sphere bounds settle made on the way
-    (storesep.kernels.step.next_look); the caller looks (``check``) before asking for the
-    next."""
-    n, flat = len(v_mag_fps), r_cg_a_ft.ravel().tolist()
+    (storesep.kernels.step.next_look; ``r_cg_flat``: the store CGs, 3 floats per step, ft); the
+    caller looks (``check``) before asking for the next."""
+    n = len(v_mag_fps)
     while k < n:
-        k = kernel.next_look(mon.look_state, v_mag_fps, w_mag_rad_s, flat, k, dt_s)
+        k = kernel.next_look(mon.look_state, v_mag_fps, w_mag_rad_s, r_cg_flat, k, dt_s)
         if k < n:
             yield k
         k += 1

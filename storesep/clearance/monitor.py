@@ -83,10 +83,10 @@ class ClearanceMonitor:
         return kernel.moved(self._look, v_rel_fps, w_rel_rad_s, dt_s)
 
     def check(self, r_cg_a_ft, a_to_s, distance_ft=None):
-        """Look at the store's pose (CG in aircraft body axes, ft; aircraft-to-store matrix):
-        query what must be queried. ``distance_ft(i)``: the exact signed distance to part i at
-        this pose (ft), where the caller has it (minima.PoseDistances); None: the clearance is
-        placed at the pose and queried. Returns (contact part indices, whether the minimum
+        """Look at the store's pose (CG in aircraft body axes, ft; aircraft-to-store matrix, not
+        read when ``distance_ft`` is given): query what must be queried. ``distance_ft(i)``: the
+        exact signed distance to part i at this pose (ft), where the caller has it
+        (minima.PoseDistances); None: the clearance is placed at the pose and queried. Returns (contact part indices, whether the minimum
         fell)."""
         look, exact = self._look, []
         # Parts far from the store's CG are settled by the cheap sphere bound; only the others

@@ -180,20 +180,19 @@ def _poses(steps, carriage_a):
 
 
 def miss_metrics(t_s: np.ndarray, poses, clearance, pylon: int | None, end_of_stroke_s, dt_s,
-                 min_miss: tuple[float, str], distances=None) -> dict:
+                 min_miss: tuple[float, str], replays=None) -> dict:
     """The miss distances that tell cases apart (the overall minimum is usually the own pylon
     at the end of the stroke, set by the stroke's geometry): over every part but the own
     pylon (with its part and time), and the own pylon's after the stroke (the overall minimum
     where that is the own pylon: it includes the cut-off instant). ``poses``: _poses';
-    ``min_miss``: the flight's minimum miss distance (ft) and its part; ``distances``: the
-    exact distances at the poses (minima.PoseDistances; None: a new one)."""
-    from storesep.clearance.minima import PoseDistances, minimum_over
+    ``min_miss``: the flight's minimum miss distance (ft) and its part; ``replays``: the minima
+    replays over the poses (minima.Replays; None: new ones)."""
+    from storesep.clearance.minima import Replays
 
-    r_cg, a_to_s, v_mag, w_mag = poses
-    if distances is None:
-        distances = PoseDistances(clearance, r_cg, a_to_s)
+    if replays is None:
+        replays = Replays(clearance, *poses, dt_s)
     n_parts = len(clearance.parts)
-    others = minimum_over(clearance, r_cg, a_to_s, v_mag, w_mag, dt_s, set(range(n_parts)) - {pylon}, 0, distances)
+    others = replays.minimum(set(range(n_parts)) - {pylon}, 0)
     out = {"min_miss_excl_own_pylon_ft": others.distance_ft, "min_miss_excl_own_pylon_part": others.part,
            "min_miss_excl_own_pylon_time_s": float(t_s[others.step]) if others.step >= 0 else None}
     own = others_after = None
@@ -201,11 +200,10 @@ def miss_metrics(t_s: np.ndarray, poses, clearance, pylon: int | None, end_of_st
         first = int(np.searchsorted(t_s, end_of_stroke_s - 1e-12))
         # At carriage the nearest part but the own pylon is the same wing box in every case (the
         # carriage geometry); from the end of the stroke on, the store's flight decides it.
-        after = minimum_over(clearance, r_cg, a_to_s, v_mag, w_mag, dt_s, set(range(n_parts)) - {pylon}, first,
-                             distances)
+        after = replays.minimum(set(range(n_parts)) - {pylon}, first)
         others_after = after.distance_ft if math.isfinite(after.distance_ft) else None
         if pylon is not None:
-            got = minimum_over(clearance, r_cg, a_to_s, v_mag, w_mag, dt_s, {pylon}, first, distances)
+            got = replays.minimum({pylon}, first)
             own = got.distance_ft
             if min_miss[1] == clearance.parts[pylon].name:
                 own = min(own, min_miss[0])
@@ -216,7 +214,7 @@ def miss_metrics(t_s: np.ndarray, poses, clearance, pylon: int | None, end_of_st
 
 
 def miss_margin_metrics(clearance, r_cg, a_to_s, v_mag, w_mag, t_s, end_of_stroke_s, dt_s, margin_ft: float,
-                        distances=None, launcher: int | None = None) -> dict:
+                        replays=None, launcher: int | None = None) -> dict:
     """The miss-margin criterion, part by part, from the end of the stroke on (the whole run if
     it did not end). A part the store is at least ``margin_ft`` from then must stay so:
     ``margin_miss_ft`` is the least distance less the margin over those parts (negative:
@@ -224,14 +222,15 @@ def miss_margin_metrics(clearance, r_cg, a_to_s, v_mag, w_mag, t_s, end_of_strok
     pylon's designed gap) must not come nearer again: ``miss_return_ft`` is the most the store
     closed on such a part from its distance then (0: it did not; negative: failed); ft.
     Distances at the stroke's end, between steps, are linear in time from the steps either side,
-    so the result does not depend on where the steps fall. ``distances``: the exact distances
-    at the poses (minima.PoseDistances; None: a new one). ``launcher``: a rail launch's launcher
+    so the result does not depend on where the steps fall. ``replays``: the minima replays over
+    the poses (minima.Replays; None: new ones). ``launcher``: a rail launch's launcher
     part, judged by the launcher clearance instead (launcher_metrics; None: every part here)."""
-    from storesep.clearance.minima import PoseDistances, minimum_over
+    from storesep.clearance.minima import Replays
 
     n = len(r_cg)
-    if distances is None:
-        distances = PoseDistances(clearance, r_cg, a_to_s)
+    if replays is None:
+        replays = Replays(clearance, r_cg, a_to_s, v_mag, w_mag, dt_s)
+    distances = replays.distances
     if end_of_stroke_s is None:
         first, t_then, then_ft = 0, float(t_s[0]), distances.all_parts(0)
     else:
@@ -250,12 +249,12 @@ def miss_margin_metrics(clearance, r_cg, a_to_s, v_mag, w_mag, t_s, end_of_strok
         k = min(kept, key=lambda i: then_ft[i])
         held = (then_ft[k] - margin_ft, clearance.parts[k].name, t_then)
         # One margin for all: the least margin over the held parts is their joint minimum's.
-        got = minimum_over(clearance, r_cg, a_to_s, v_mag, w_mag, dt_s, kept, first, distances)
+        got = replays.minimum(kept, first)
         if got.step >= 0 and got.distance_ft - margin_ft < held[0]:
             held = (got.distance_ft - margin_ft, got.part, float(t_s[got.step]))
     returned = (0.0, "")
     for i in sorted(judged - kept):
-        got = minimum_over(clearance, r_cg, a_to_s, v_mag, w_mag, dt_s, {i}, first, distances)
+        got = replays.minimum({i}, first)
         if got.step >= 0 and got.distance_ft - then_ft[i] < returned[0]:
             returned = (got.distance_ft - then_ft[i], clearance.parts[i].name)
     return {"margin_miss_ft": float(held[0]) if math.isfinite(held[0]) else None, "margin_miss_part": held[1],
@@ -263,29 +262,28 @@ def miss_margin_metrics(clearance, r_cg, a_to_s, v_mag, w_mag, t_s, end_of_strok
             "miss_return_part": returned[1]}
 
 
-def launcher_metrics(clearance, launcher: int | None, launch_poses, t_s, poses, first: int, dt_s: float,
-                     distances) -> dict:
+def launcher_metrics(clearance, launcher: int | None, launch_poses, t_s, first: int, replays) -> dict:
     """A rail launch's metrics: the launcher clearance, the least distance from the store to part
     ``launcher`` over tip-off (``launch_poses``, rail_launch.tipoff_poses, from the forward shoe's
-    release) and the free flight from step ``first`` on (``poses``: _poses'; ``distances``
-    theirs), with its time (s) and the margin to LAUNCHER_CLEARANCE_FT; the least misses (ft) to
+    release) and the free flight from step ``first`` on (``replays``: minima.Replays over its
+    poses), with its time (s) and the margin to LAUNCHER_CLEARANCE_FT; the least misses (ft) to
     the wing and the horizontal tail from ``first`` on; and over tip-off the least miss to every
     other part, which part and when (s since the launch). All None for an ejector release
     (``launch_poses`` None) or a model without the part (``launcher`` None: the coupler refuses a
     rail launch from such a station)."""
-    from storesep.clearance.minima import PoseDistances, minimum_over
+    from storesep.clearance.minima import PoseDistances
 
     if launch_poses is None or launcher is None:
         return {**dict.fromkeys(LAUNCH_METRICS), "tipoff_min_miss_part": ""}
     names = [p.name for p in clearance.parts]
-    # The free flight's replays first: ``distances`` may take the clearance's store to be where it
-    # last placed it, and the tip-off poses below move it.
+    # The free flight's replays first: their distances may take the clearance's store to be where
+    # they last placed it, and the tip-off poses below move it.
     out = {}
     for key, prefix in PANEL_MISSES:
         parts = {i for i, n in enumerate(names) if n.startswith(prefix)}
-        got = minimum_over(clearance, *poses, dt_s, parts, first, distances) if parts else None
+        got = replays.minimum(parts, first) if parts else None
         out[key] = float(got.distance_ft) if got is not None and got.step >= 0 else None
-    flying = minimum_over(clearance, *poses, dt_s, {launcher}, first, distances)
+    flying = replays.minimum({launcher}, first)
     on = PoseDistances(clearance, launch_poses.r_cg_b_ft, launch_poses.a_to_s)
     tip_t = launch_poses.t_s
     d = [on.distance_ft(k, launcher) for k in range(len(tip_t))]
@@ -312,16 +310,16 @@ def discriminating_metrics(scn, hist, t_s, steps, carriage_a, clearance, pylon, 
     ``end_of_stroke_s`` (None: not over), ``min_miss`` (ft, part) and ``max_distance_ft`` (the
     store CG's largest distance from carriage): the flight's; ``launch_poses`` a rail launch's
     tip-off (rail_launch.tipoff_poses; None: an ejector release)."""
-    from storesep.clearance.minima import PoseDistances
+    from storesep.clearance.minima import Replays
 
     out = attitude_metrics(hist, scn)
     poses = _poses(steps, carriage_a)
-    distances = PoseDistances(clearance, poses[0], poses[1])  # the replays below share their queries
-    out.update(miss_metrics(t_s, poses, clearance, pylon, end_of_stroke_s, scn.dt_s, min_miss, distances))
+    replays = Replays(clearance, *poses, scn.dt_s)  # the replays below share their queries and results
+    out.update(miss_metrics(t_s, poses, clearance, pylon, end_of_stroke_s, scn.dt_s, min_miss, replays))
     out.update(miss_margin_metrics(clearance, *poses, t_s, end_of_stroke_s, scn.dt_s, scn.min_miss_margin_ft,
-                                   distances, pylon if launch_poses is not None else None))
+                                   replays, pylon if launch_poses is not None else None))
     first = 0 if end_of_stroke_s is None else int(np.searchsorted(t_s, end_of_stroke_s - 1e-12))
-    out.update(launcher_metrics(clearance, pylon, launch_poses, t_s, poses, first, scn.dt_s, distances))
+    out.update(launcher_metrics(clearance, pylon, launch_poses, t_s, first, replays))
     out["margin_separation_ft"] = max_distance_ft - scn.separation_distance_ft
     return out
 

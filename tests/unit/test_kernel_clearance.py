@@ -78,7 +78,7 @@ def test_compiled_looks_equal_python(first, monkeypatch):
         monkeypatch.setattr(monitor, "kernel", module)
         mon = ClearanceMonitor(c)
         looks = []
-        for k in minima._looks(mon, v.tolist(), w.tolist(), 1 / 600, first, r_cg):
+        for k in minima._looks(mon, v.tolist(), w.tolist(), 1 / 600, first, r_cg.ravel().tolist()):
             looks.append((k, _state(mon)))
             mon.check(r_cg[k], a_to_s[k])
         seen[mode] = looks, _state(mon)
@@ -123,3 +123,25 @@ def test_far_looks_leave_the_minimum_and_the_fcl_looks_unchanged(monkeypatch):
 def test_look_state_checks_its_boxes(module):
     with pytest.raises(ValueError, match="15 values per part box, got 14 for 1 parts"):
         module.LookState([0.0] * 14, 1, 1.0, 1.25)
+
+
+def test_replays_give_what_minimum_over_gives_and_keep_each_once(monkeypatch):
+    """minima.Replays: every replay as minimum_over gives it alone (its own distances), asked
+    again the same result without another replay, and the replays' distances queried once per
+    (step, part) pair."""
+    c = _clearance(8, 12)
+    r_cg, a_to_s, v, w = _path(9, n=600, step_ft=0.03, z_ft=1.5)
+    wanted = [(set(range(12)) - {3}, 0), (set(range(12)) - {3}, 40), ({3}, 40), ({0, 5, 7}, 10), ({3}, 0)]
+    alone = [minima.minimum_over(c, r_cg, a_to_s, v, w, 1 / 600, parts, first) for parts, first in wanted]
+    assert len({m.distance_ft for m in alone}) > 2  # the part sets and first steps tell apart
+    replayed, runs = [], []
+    replays = minima.Replays(c, r_cg, a_to_s, v, w, 1 / 600)
+    queried = []
+    part_distance = Clearance.part_distance
+    monkeypatch.setattr(Clearance, "part_distance", lambda self, i: queried.append(i) or part_distance(self, i))
+    monkeypatch.setattr(minima, "_replay", lambda *a, _r=minima._replay: runs.append(1) or _r(*a))
+    for parts, first in wanted + wanted:
+        replayed.append(replays.minimum(parts, first))
+    assert replayed == alone + alone
+    assert len(runs) == len(wanted)  # the second round replayed nothing
+    assert len(queried) == len(replays.distances._known)
