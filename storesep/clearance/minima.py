@@ -17,7 +17,7 @@ from typing import NamedTuple
 import numpy as np
 
 from storesep.clearance.boxes import Clearance
-from storesep.clearance.monitor import ClearanceMonitor
+from storesep.clearance.monitor import TIE_FT, ClearanceMonitor
 from storesep.kernels import step as kernel
 
 
@@ -74,27 +74,34 @@ def minimum_over(clearance: Clearance, r_cg_a_ft: np.ndarray, a_to_s: np.ndarray
 
 
 class _Track:
-    """A release's poses as the replays step through them: store CGs (n, 3) and as one flat list
-    of 3 per step (``next_look``'s), the rows as tuples, the speeds and rates as lists."""
+    """A release's poses as the replays step through them: store CGs (n, 3) as one flat list
+    of 3 floats per step (``next_look``'s), the speeds and rates as lists."""
 
     def __init__(self, r_cg_a_ft, v_mag_fps, w_mag_rad_s):
-        r = np.asarray(r_cg_a_ft, float)
-        self.flat = r.ravel().tolist()
-        self.rows = [tuple(self.flat[3 * k:3 * k + 3]) for k in range(len(r))]
+        self.flat = np.asarray(r_cg_a_ft, float).ravel().tolist()
         self.v = np.asarray(v_mag_fps, float).tolist()
         self.w = np.asarray(w_mag_rad_s, float).tolist()
 
 
 def _replay(clearance: Clearance, track: _Track, dt_s: float, parts, first_step: int,
-            distances: PoseDistances) -> Minimum:
+            distances: PoseDistances, later: tuple[int, Minimum] | None = None) -> Minimum:
+    """``minimum_over``'s replay. ``later``: (step, the same parts' minimum from that step on),
+    where known: once the replay reaches that step, its looks there and after can change
+    nothing unless that minimum comes within TIE_FT of the replay's so far (only a distance
+    below the minimum, or within TIE_FT of it, moves the minimum, its part or its step, and the
+    later minimum is the least of them all): then it stops there."""
     mon = ClearanceMonitor(clearance)
     for i in range(len(clearance.parts)):
         if i not in parts:
             mon.skip_part(i)
-    best_k, rows, at = -1, track.rows, distances.at
+    best_k, flat, at = -1, track.flat, distances.at
     for k in _looks(mon, track.v, track.w, dt_s, first_step, track.flat):
+        if later is not None and k >= later[0]:
+            if later[1].distance_ft > mon.min_distance_ft + TIE_FT:
+                break
+            later = None
         # The exact distances come from ``distances``: the pose's matrix is not needed here.
-        _, fell = mon.check(rows[k], None, at(k))
+        _, fell = mon.check(flat[3 * k:3 * k + 3], None, at(k))
         if fell:
             best_k = k
     if best_k < 0 or not math.isfinite(mon.min_distance_ft):
@@ -107,7 +114,9 @@ class Replays:
     exact distances they share (``distances``, a PoseDistances) and each replay's result, kept
     by its parts and first step: the criteria ask for some replays more than once (the parts
     but the own pylon from the stroke's end, and the own pylon alone from there), and a replay
-    of the same parts from the same step over the same poses looks at the same steps."""
+    of the same parts from the same step over the same poses looks at the same steps. A replay
+    of parts whose minimum from a later step is known stops at that step where the rest cannot
+    change its result (``_replay``): ask for the later one first."""
 
     def __init__(self, clearance: Clearance, r_cg_a_ft: np.ndarray, a_to_s: np.ndarray, v_mag_fps: np.ndarray,
                  w_mag_rad_s: np.ndarray, dt_s: float):
@@ -122,8 +131,10 @@ class Replays:
         key = (frozenset(parts), first_step)
         got = self._done.get(key)
         if got is None:
+            later = min(((step, m) for (p, step), m in self._done.items() if p == key[0] and step > first_step),
+                        default=None, key=lambda sm: sm[0])
             got = self._done[key] = _replay(self.clearance, self._track, self.dt_s, key[0], first_step,
-                                            self.distances)
+                                            self.distances, later)
         return got
 
 

@@ -192,14 +192,12 @@ def miss_metrics(t_s: np.ndarray, poses, clearance, pylon: int | None, end_of_st
     if replays is None:
         replays = Replays(clearance, *poses, dt_s)
     n_parts = len(clearance.parts)
-    others = replays.minimum(set(range(n_parts)) - {pylon}, 0)
-    out = {"min_miss_excl_own_pylon_ft": others.distance_ft, "min_miss_excl_own_pylon_part": others.part,
-           "min_miss_excl_own_pylon_time_s": float(t_s[others.step]) if others.step >= 0 else None}
     own = others_after = None
     if end_of_stroke_s is not None:
         first = int(np.searchsorted(t_s, end_of_stroke_s - 1e-12))
         # At carriage the nearest part but the own pylon is the same wing box in every case (the
-        # carriage geometry); from the end of the stroke on, the store's flight decides it.
+        # carriage geometry); from the end of the stroke on, the store's flight decides it. Asked
+        # first: the whole run's replay below then stops at the stroke's end where it can.
         after = replays.minimum(set(range(n_parts)) - {pylon}, first)
         others_after = after.distance_ft if math.isfinite(after.distance_ft) else None
         if pylon is not None:
@@ -207,6 +205,9 @@ def miss_metrics(t_s: np.ndarray, poses, clearance, pylon: int | None, end_of_st
             own = got.distance_ft
             if min_miss[1] == clearance.parts[pylon].name:
                 own = min(own, min_miss[0])
+    others = replays.minimum(set(range(n_parts)) - {pylon}, 0)
+    out = {"min_miss_excl_own_pylon_ft": others.distance_ft, "min_miss_excl_own_pylon_part": others.part,
+           "min_miss_excl_own_pylon_time_s": float(t_s[others.step]) if others.step >= 0 else None}
     out["min_miss_excl_own_pylon_after_stroke_ft"] = others_after
     out["min_miss_own_pylon_after_stroke_ft"] = own
     out["margin_contact_ft"] = min_miss[0]

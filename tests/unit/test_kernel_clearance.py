@@ -145,3 +145,35 @@ def test_replays_give_what_minimum_over_gives_and_keep_each_once(monkeypatch):
     assert replayed == alone + alone
     assert len(runs) == len(wanted)  # the second round replayed nothing
     assert len(queried) == len(replays.distances._known)
+
+
+@pytest.mark.parametrize("back", [False, True], ids=["leaves", "comes back"])
+def test_a_replay_stops_where_a_later_minimum_shows_nothing_can_change(back, monkeypatch):
+    """minima.Replays: a replay from step 0 of parts whose minimum from a later step is known
+    gives what minimum_over gives, with fewer looks when the store leaves (the later minimum is
+    farther than the earlier one), with every look when it comes back nearer (the later one is
+    the whole run's)."""
+    rng = np.random.default_rng(12)
+    plates = [Box(f"p{i}", np.array([rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, -1)]),
+                  rng.uniform(0.2, 1.0, 3), Rotation.random(random_state=i).as_matrix()) for i in range(10)]
+    c = Clearance(plates, [Box("store", np.zeros(3), np.array([2.0, 0.4, 0.4]))])
+    n, dt = 900, 1 / 600
+    z = np.arange(n) * 30.0 * dt  # down and away at 30 ft/s
+    if back:  # the second half flown back up the way it came, and on to where it started
+        z[n // 2:] = z[n // 2] - (np.arange(n - n // 2)) * 30.0 * dt * 1.2
+    r_cg = np.stack([np.zeros(n), np.zeros(n), z], axis=1)
+    a_to_s = np.repeat(np.eye(3)[None], n, axis=0)
+    v, w = np.full(n, 30.0 * 1.2), np.full(n, 0.1)
+    parts, later = set(range(10)) - {2}, 20
+    alone = minima.minimum_over(c, r_cg, a_to_s, v, w, 1 / 600, parts, 0)
+    check, calls = ClearanceMonitor.check, []
+    monkeypatch.setattr(ClearanceMonitor, "check", lambda mon, *a: calls.append(1) or check(mon, *a))
+    minima.minimum_over(c, r_cg, a_to_s, v, w, 1 / 600, parts, 0)
+    looks_alone = len(calls)
+    replays = minima.Replays(c, r_cg, a_to_s, v, w, 1 / 600)
+    after = replays.minimum(parts, later)
+    calls.clear()
+    assert replays.minimum(parts, 0) == alone
+    # leaving, the whole run's minimum is before the later step's, and the looks stop there
+    assert (after.distance_ft == alone.distance_ft) == back
+    assert (len(calls) < looks_alone) != back
