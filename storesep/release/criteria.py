@@ -232,22 +232,23 @@ def miss_margin_metrics(clearance, r_cg, a_to_s, v_mag, w_mag, t_s, end_of_strok
     if replays is None:
         replays = Replays(clearance, r_cg, a_to_s, v_mag, w_mag, dt_s)
     distances = replays.distances
+    judged = set(range(len(clearance.parts))) - {launcher}
     if end_of_stroke_s is None:
-        first, t_then, then_ft = 0, float(t_s[0]), distances.all_parts(0)
+        first, t_then = 0, float(t_s[0])
+        then_ft = dict(enumerate(distances.all_parts(0).tolist()))
     else:
         first = int(np.searchsorted(t_s, end_of_stroke_s, side="right"))
         if first >= n:
             return {"margin_miss_ft": None, "margin_miss_part": "", "margin_miss_time_s": None,
                     "miss_return_ft": 0.0, "miss_return_part": ""}
-        before = max(first - 1, 0)
-        d0, d1 = distances.all_parts(before), distances.all_parts(first)
-        f = (end_of_stroke_s - t_s[before]) / (t_s[first] - t_s[before]) if first > before else 1.0
-        t_then, then_ft = float(end_of_stroke_s), d0 + f * (d1 - d0)
-    judged = set(range(len(then_ft))) - {launcher}
-    kept = {i for i in judged if then_ft[i] >= margin_ft}
+        t_then, then_ft = float(end_of_stroke_s), _at_stroke_end(distances, r_cg, t_s, end_of_stroke_s, first,
+                                                                judged, margin_ft)
+    # Parts without a distance at the stroke's end were at least the margin away (_at_stroke_end).
+    kept = {i for i in judged if i not in then_ft or then_ft[i] >= margin_ft}
     held = (math.inf, "", None)
     if kept:
-        k = min(kept, key=lambda i: then_ft[i])
+        # The least of the kept parts' distances then (the first part of equal ones) is among those known.
+        k = min((i for i in sorted(kept) if i in then_ft), key=lambda i: then_ft[i])
         held = (then_ft[k] - margin_ft, clearance.parts[k].name, t_then)
         # One margin for all: the least margin over the held parts is their joint minimum's.
         got = replays.minimum(kept, first)
@@ -261,6 +262,41 @@ def miss_margin_metrics(clearance, r_cg, a_to_s, v_mag, w_mag, t_s, end_of_strok
     return {"margin_miss_ft": float(held[0]) if math.isfinite(held[0]) else None, "margin_miss_part": held[1],
             "margin_miss_time_s": None if held[2] is None else float(held[2]), "miss_return_ft": float(returned[0]),
             "miss_return_part": returned[1]}
+
+
+# How far (ft) a sphere bound is held below the distance it bounds where it decides without a
+# query: far above FCL's convergence tolerance on a box-box distance, far below any margin.
+BOUND_SLACK_FT = 1e-3
+
+
+def _at_stroke_end(distances, r_cg, t_s, end_of_stroke_s, first: int, judged, margin_ft: float) -> dict:
+    """Part -> its distance at the stroke's end (ft), linear in time between the steps either
+    side (``first - 1`` and ``first``) of the ``judged`` parts that miss_margin_metrics needs:
+    every part that may be nearer than ``margin_ft`` then, and the nearest of the others. The
+    rest are left out: their distance at step ``first`` (exact) and their sphere bound at the
+    step before (Clearance.sphere_bounds) show them farther than both. The distances the
+    replays from step ``first`` query anyway; the step before needs only the near parts."""
+    before = max(first - 1, 0)
+    d1 = distances.all_parts(first).tolist()
+    f = (end_of_stroke_s - t_s[before]) / (t_s[first] - t_s[before]) if first > before else 1.0
+    bound0 = distances.clearance.sphere_bounds(r_cg[before]).tolist()
+    # A distance between the two steps' is at least the lesser of the two.
+    lower = {i: min(bound0[i], d1[i]) - BOUND_SLACK_FT for i in judged}
+    then = {}
+
+    def known(i):
+        d0 = distances.distance_ft(before, i)
+        then[i] = d0 + f * (d1[i] - d0)
+
+    for i in sorted(judged):
+        if lower[i] < margin_ft:
+            known(i)
+    for i in sorted((i for i in judged if i not in then), key=lambda i: (lower[i], i)):
+        held = [d for d in then.values() if d >= margin_ft]
+        if held and lower[i] >= min(held):
+            break
+        known(i)
+    return then
 
 
 def launcher_metrics(clearance, launcher: int | None, launch_poses, t_s, first: int, replays) -> dict:

@@ -67,3 +67,51 @@ def test_the_distance_at_the_stroke_end_is_taken_between_steps():
     m = miss_margin_metrics(Clearance([PYLON], STORE), *_flight(z), t, eos, DT, 0.25)
     assert m["margin_miss_ft"] == pytest.approx(0.2 + z[10] + (z[11] - z[10]) / 3.0 - 0.25, abs=1e-6)
     assert m["margin_miss_time_s"] == pytest.approx(eos)
+
+
+def _reference(clearance, poses, t, eos, margin_ft):
+    """The criterion as its definition reads, every part's distance at the stroke's end taken."""
+    from storesep.clearance.minima import minimum_over
+
+    r, a, v, w = poses
+    first = int(np.searchsorted(t, eos, side="right"))
+    every = []
+    for k in (first - 1, first):
+        clearance.place_store(r[k], a[k])
+        every.append(np.array([clearance.part_distance(i) for i in range(len(clearance.parts))]))
+    then = every[0] + (eos - t[first - 1]) / (t[first] - t[first - 1]) * (every[1] - every[0])
+    kept = [i for i in range(len(then)) if then[i] >= margin_ft]
+    held = (None, "", None)
+    if kept:
+        k = min(kept, key=lambda i: then[i])
+        held = (then[k] - margin_ft, clearance.parts[k].name, eos)
+        got = minimum_over(clearance, r, a, v, w, DT, set(kept), first)
+        if got.distance_ft - margin_ft < held[0]:
+            held = (got.distance_ft - margin_ft, got.part, t[got.step])
+    back = [minimum_over(clearance, r, a, v, w, DT, {i}, first).distance_ft - then[i]
+            for i in range(len(then)) if i not in kept]
+    return held, min(back + [0.0])
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_parts_left_unqueried_at_the_stroke_end_change_nothing(seed):
+    # plates of every size and attitude above and beside a long store that leaves them (the
+    # nearest held part at the stroke's end decides then) or comes back up (a replay does);
+    # margins that hold every plate, some or none
+    from scipy.spatial.transform import Rotation
+
+    rng = np.random.default_rng(seed)
+    store = Box("store", np.zeros(3), np.array([2.0, 0.4, 0.4]))
+    plates = [Box(f"plate_{i}", np.array([rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-5, -1.2)]),
+                  rng.uniform(0.1, 1.5, 3), Rotation.random(random_state=seed * 50 + i).as_matrix())
+              for i in range(12)]
+    down = np.linspace(0, 0.3, 11)
+    for z in (np.concatenate([down, np.linspace(0.3, 3.0, 60)[1:]]),
+              np.concatenate([down, np.linspace(0.3, 1.5, 30)[1:], np.linspace(1.5, 0.1, 30)[1:]])):
+        t = _t(z)
+        eos = t[10] + DT * 0.3
+        for margin_ft in (0.2, 0.8, 1.6, 3.0, 9.0):
+            held, back = _reference(Clearance(plates, store), _flight(z), t, eos, margin_ft)
+            m = miss_margin_metrics(Clearance(plates, store), *_flight(z), t, eos, DT, margin_ft)
+            assert (m["margin_miss_ft"], m["margin_miss_part"], m["margin_miss_time_s"]) == held
+            assert m["miss_return_ft"] == back
