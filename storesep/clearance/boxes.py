@@ -84,6 +84,9 @@ class Clearance:
             raise InputError("clearance", "no store box")
         self._part_objs = [fcl.CollisionObject(_convex(p), _transform(p.parent_to_box.T, p.center_ft)) for p in parts]
         self._store_objs = [fcl.CollisionObject(_convex(b), fcl.Transform()) for b in self.store_boxes]
+        # One transform per store box, set in place at each placement (a new fcl.Transform per box
+        # and pose costs more than the setting); the object takes a copy of it.
+        self._store_tfs = [fcl.Transform() for _ in self.store_boxes]
         self._dreq = fcl.DistanceRequest(enable_signed_distance=True, enable_nearest_points=False)
         # The queries' distance is fcl.distance's return value; the result object passed in is
         # only where python-fcl also stores a new minimum, with its nearest points and objects
@@ -130,8 +133,10 @@ class Clearance:
         self._cg = np.asarray(r_cg_a_ft, float)
         rotations = np.matmul(a_to_s.T, self._box_to_s)  # box axes -> aircraft axes, C-contiguous
         self._placed_c = translations = self._cg + self._box_c @ a_to_s
-        for obj, rot, tr in zip(self._store_objs, rotations, translations):
-            obj.setTransform(fcl.Transform(rot, tr))
+        for obj, tf, rot, tr in zip(self._store_objs, self._store_tfs, rotations, translations):
+            tf.setRotation(rot)
+            tf.setTranslation(tr)
+            obj.setTransform(tf)
 
     def _pair_distance(self, i: int, j: int) -> float:
         """Signed distance of store box j to part i at the placed pose (ft)."""

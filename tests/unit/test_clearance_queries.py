@@ -32,3 +32,30 @@ def test_distances_are_those_of_a_new_result_per_query():
         assert nearest.part == parts[got.index(min(got))].name
         signs |= {d > 0 for d in got}
     assert signs == {True, False}  # both clear and penetrating poses were queried
+
+
+def test_a_placement_after_others_is_a_first_placement():
+    """place_store sets each store box's transform in place, pose after pose: a pose placed after
+    many others gives every box the rotation and translation, and every part the distance, that
+    placing it first in a new Clearance gives, to the last bit."""
+    rng = np.random.default_rng(5)
+    store = [Box("body", np.zeros(3), np.array([3.0, 0.5, 0.5])),
+             Box("fin", np.array([2.5, 0.6, 0.1]), np.array([0.5, 0.3, 0.05]), Rotation.random(random_state=3).as_matrix())]
+    parts = [Box(f"p{i}", rng.normal(size=3) * 2, rng.uniform(0.2, 2, 3)) for i in range(4)]
+    poses = [(rng.normal(size=3), Rotation.random(random_state=20 + k).as_matrix()) for k in range(6)]
+    moved = Clearance(parts, store)
+
+    def placed(c):
+        return ([(o.getRotation().tolist(), o.getTranslation().tolist()) for o in c._store_objs],
+                [c.part_distance(i) for i in range(len(parts))])
+
+    box_to_s = np.array([b.parent_to_box.T for b in store])
+    centres = np.array([b.center_ft for b in store])
+    for r, a_to_s in poses:
+        moved.place_store(r, a_to_s)
+        first = Clearance(parts, store)
+        first.place_store(r, a_to_s)
+        assert placed(moved) == placed(first)
+        # and that is the pose: box axes to aircraft axes, the centres in aircraft axes
+        want = zip(np.matmul(a_to_s.T, box_to_s).tolist(), (r + centres @ a_to_s).tolist())
+        assert placed(moved)[0] == list(want)
