@@ -10,13 +10,14 @@ JSBSim. The store box comes out in store body axes about the store CG. Core: no 
 from __future__ import annotations
 
 import math
+import pickle
 from dataclasses import dataclass
 
 import numpy as np
 
 from storesep.clearance.box import Box
 from storesep.errors import InputError
-from storesep.io.tomlfile import read_toml
+from storesep.io.tomlfile import file_stamp, read_toml
 from storesep.frames import euler321_to_dcm, structural_in_to_body_ft
 from storesep.models.carriage import store_carriage
 from storesep.models.geometry import CarrierGeometry, Panel
@@ -80,9 +81,40 @@ def _panel_strips(geom, panel: Panel, side: str, n: int, half_thickness: float, 
     return boxes
 
 
-def store_boxes(store_model: str, cg_x_in: float) -> list[Box]:
-    """The store's boxes in store body axes about the CG (``cg_x_in`` read from JSBSim)."""
-    path = model_dir(store_model) / "clearance.toml"
+# What the clearance files give before a case's store CG enters, kept per file (and geometry):
+# the parsed, checked boxes every release of a configuration rebuilds otherwise. Keyed by the
+# file's path and (size, mtime, inode) stamp (storesep.io.tomlfile.file_stamp) and, for the
+# carrier's, the geometry's every field (pickled): whatever makes a different box makes a
+# different key. Up to _MOST_KEPT entries (a long-lived worker over many models), the rest
+# worked out each time. The kept arrays are read-only: a case's boxes are new ones made from them.
+_KEPT: dict[tuple, object] = {}
+_MOST_KEPT = 64
+
+
+def _kept(key, make):
+    """The value kept under ``key`` (None: not to be kept), or ``make()``'s, kept."""
+    got = _KEPT.get(key) if key is not None else None
+    if got is None:
+        got = make()
+        if key is not None and len(_KEPT) < _MOST_KEPT:
+            _KEPT[key] = got
+    return got
+
+
+def _frozen(a) -> np.ndarray:
+    a = np.array(a, float)
+    a.flags.writeable = False
+    return a
+
+
+def _file_key(kind: str, path, *more):
+    stamp = file_stamp(path)
+    return None if stamp is None else (kind, str(path), stamp, *more)
+
+
+def _store_box_specs(path) -> list[tuple]:
+    """The store clearance file's boxes as (name, mid x (in, structural), centre y, z (in), half
+    extents (ft), store-to-box rotation)."""
     doc = read_toml(path, "clearance")
     boxes = doc.get("box")
     if not isinstance(boxes, list) or not boxes:
@@ -97,14 +129,24 @@ def store_boxes(store_model: str, cg_x_in: float) -> list[Box]:
         cy = _num(path, box, "center_y_in", where, 0.0)
         cz = _num(path, box, "center_z_in", where, 0.0)
         roll = _num(path, box, "roll_deg", where, 0.0)
-        center = structural_in_to_body_ft(np.array([sum(x) / 2.0 - cg_x_in, cy, cz]))
         half = np.array([(x[1] - x[0]) / 2.0, hw, hh]) / IN_PER_FT
-        out.append(Box(f"store_{name}", center, half, euler321_to_dcm(0.0, 0.0, math.radians(roll))))
+        out.append((f"store_{name}", sum(x) / 2.0, cy, cz, _frozen(half),
+                    _frozen(euler321_to_dcm(0.0, 0.0, math.radians(roll)))))
     return out
 
 
-def load_clearance(carrier: str, store_model: str, store_cg_x_in: float, geom: CarrierGeometry) -> ClearanceConfig:
-    path = model_dir(carrier) / "clearance.toml"
+def store_boxes(store_model: str, cg_x_in: float) -> list[Box]:
+    """The store's boxes in store body axes about the CG (``cg_x_in`` read from JSBSim)."""
+    path = model_dir(store_model) / "clearance.toml"
+    specs = _kept(_file_key("store", path), lambda: _store_box_specs(path))
+    return [Box(name, structural_in_to_body_ft(np.array([mid_x - cg_x_in, cy, cz])), half, rot)
+            for name, mid_x, cy, cz, half, rot in specs]
+
+
+def _carrier_parts(path, geom: CarrierGeometry):
+    """The carrier clearance file's safety factors (parts, store), its part boxes (body axes about
+    the reference point, unscaled) before the other stores' and after them (its [[box]] tables),
+    and the stations of its other stores."""
     doc = read_toml(path, "clearance")
     safety = doc.get("safety", {})
     part_f = _num(path, safety, "part_factor", "safety", 1.0, positive=True)
@@ -138,22 +180,35 @@ def load_clearance(carrier: str, store_model: str, store_cg_x_in: float, geom: C
         st = geom.station(name)
         parts.append(structural_box(geom, pylon_name(st.name), (st.pylon_le_x_ft, st.pylon_le_x_ft + st.pylon_chord_ft),
                                     (st.y_ft - hw, st.y_ft + hw), (st.pylon_z_bottom_ft, st.pylon_z_top_ft)))
+    others = [geom.station(name) for name in doc.get("other_stores", {}).get("stations", [])]
 
-    sboxes = store_boxes(store_model, store_cg_x_in)
-    for name in doc.get("other_stores", {}).get("stations", []):
-        st = geom.station(name)
-        for b in sboxes:
-            at = geom.to_body_ft(store_carriage(st, store_model, cg_x_in=store_cg_x_in).cg_ft)
-            parts.append(Box(f"{b.name}_sta{st.name}", at + b.center_ft,
-                             b.half_extent_ft, b.parent_to_box))
-
+    listed = []
     for i, b in enumerate(doc.get("box", [])):
         where = f"box {i + 1}"
         name = b.get("name")
         if not isinstance(name, str) or not name:
             raise InputError(path, f"[[box]] number {i + 1}: 'name' missing")
-        parts.append(structural_box(geom, name, _range(path, b, "x_ft", where), _range(path, b, "y_ft", where),
-                                    _range(path, b, "z_ft", where), _num(path, b, "roll_deg", where, 0.0)))
+        listed.append(structural_box(geom, name, _range(path, b, "x_ft", where), _range(path, b, "y_ft", where),
+                                     _range(path, b, "z_ft", where), _num(path, b, "roll_deg", where, 0.0)))
+
+    def frozen(boxes):
+        return [Box(b.name, _frozen(b.center_ft), _frozen(b.half_extent_ft), _frozen(b.parent_to_box)) for b in boxes]
+
+    return part_f, store_f, frozen(parts), others, frozen(listed)
+
+
+def load_clearance(carrier: str, store_model: str, store_cg_x_in: float, geom: CarrierGeometry) -> ClearanceConfig:
+    path = model_dir(carrier) / "clearance.toml"
+    part_f, store_f, before, others, listed = _kept(_file_key("carrier", path, pickle.dumps(geom)),
+                                                    lambda: _carrier_parts(path, geom))
+    parts = list(before)
+    sboxes = store_boxes(store_model, store_cg_x_in)
+    for st in others:
+        for b in sboxes:
+            at = geom.to_body_ft(store_carriage(st, store_model, cg_x_in=store_cg_x_in).cg_ft)
+            parts.append(Box(f"{b.name}_sta{st.name}", at + b.center_ft,
+                             b.half_extent_ft, b.parent_to_box))
+    parts += listed
     names = [p.name for p in parts]
     dup = {n for n in names if names.count(n) > 1}
     if dup:
