@@ -175,8 +175,7 @@ def _poses(steps, carriage_a):
     """Per recorded step, as the flight's monitor saw them: the store CG in aircraft body axes
     (ft), the aircraft-to-store matrices, the relative speed (ft/s) and rate (rad/s) magnitudes."""
     r_cg = steps.r_rel + np.asarray(carriage_a)
-    a_to_s = steps.ec_to_s @ np.transpose(steps.ec_to_a, (0, 2, 1))
-    return r_cg, a_to_s, np.linalg.norm(steps.v_rel, axis=1), np.linalg.norm(steps.w_rel, axis=1)
+    return r_cg, steps.a_to_s, np.linalg.norm(steps.v_rel, axis=1), np.linalg.norm(steps.w_rel, axis=1)
 
 
 def miss_metrics(t_s: np.ndarray, poses, clearance, pylon: int | None, end_of_stroke_s, dt_s,

@@ -39,6 +39,7 @@ class Steps:
 
     ec_to_a: np.ndarray  # (n, 3, 3) ECEF to aircraft body axes
     ec_to_s: np.ndarray  # (n, 3, 3) ECEF to store body axes
+    a_to_s: np.ndarray  # (n, 3, 3) aircraft to store body axes
     r_rel: np.ndarray  # (n, 3) store CG from its carriage position, aircraft body axes (ft)
     v_rel: np.ndarray  # (n, 3) its rate in aircraft axes (ft/s)
     w_rel: np.ndarray  # (n, 3) store rate relative to the aircraft, store axes (rad/s)
@@ -53,7 +54,7 @@ class Steps:
         v_ec_s = np.einsum("nji,nj->ni", ec_to_s, xs[:, BODY.uvw_fps])
         a_to_s = ec_to_s @ np.transpose(ec_to_a, (0, 2, 1))
         w_a, w_s = xa[:, BODY.pqr_rad_s], xs[:, BODY.pqr_rad_s]
-        return cls(ec_to_a, ec_to_s, d_a - carriage_a,
+        return cls(ec_to_a, ec_to_s, a_to_s, d_a - carriage_a,
                    np.einsum("nij,nj->ni", ec_to_a, v_ec_s - v_ec_a) - np.cross(w_a, d_a),
                    w_s - np.einsum("nij,nj->ni", a_to_s, w_a))
 
@@ -81,7 +82,7 @@ def history(rec: np.ndarray, steps: Steps, miss_ft: np.ndarray, ec_to_l: np.ndar
     out[:, COL["t_s"]] = rec[:, RECORD.t_s]
     out[:, COL["phase"]] = rec[:, RECORD.phase]
     out[:, _span("x_rel_ft", "z_rel_ft")] = steps.r_rel
-    out[:, _span("psi_rel_deg", "phi_rel_deg")] = dcm_to_euler321_deg_many(ec_to_s @ np.transpose(ec_to_a, (0, 2, 1)))
+    out[:, _span("psi_rel_deg", "phi_rel_deg")] = dcm_to_euler321_deg_many(steps.a_to_s)
     out[:, _span("p_rel_rad_s", "r_rel_rad_s")] = steps.w_rel
     out[:, _span("u_rel_fps", "w_rel_fps")] = steps.v_rel
     out[:, _span("p_store_rad_s", "r_store_rad_s")] = xs[:, BODY.pqr_rad_s]

@@ -106,6 +106,7 @@ def test_history_reads_each_column_from_its_field():
     rec[:, RECORD.read_st_pos_ecef_ft] = rec[:, RECORD.read_ac_pos_ecef_ft] + rng.uniform(-20, 20, (n, 3))
     carriage = np.array([-1.5, 9.5, 1.9])
     steps = Steps.of(rec, carriage)
+    assert np.array_equal(steps.a_to_s, steps.ec_to_s @ np.transpose(steps.ec_to_a, (0, 2, 1)))
     miss = np.arange(n, dtype=float)
     out = history(rec, steps, miss, np.eye(3), rec[0, RECORD.read_ac_pos_ecef_ft])
     assert out.shape == (n, len(HISTORY_COLUMNS))
