@@ -85,6 +85,26 @@ def new_fdm(model: str, root=None, dt_s: float | None = None, planet=None, syste
     return fdm
 
 
+CANONICAL_IC = Path(__file__).with_name("canonical_ic.xml")
+
+
+def canonical_ic(fdm: jsbsim.FGFDMExec) -> None:
+    """Put the FDM's initial-condition object into one exact state, whatever it held before.
+
+    JSBSim's ``ic/`` setters convert through the orientation and velocity the object holds (a new
+    pitch angle keeps the body velocity, a new latitude the altitude), so the state they leave
+    carries the round-off of every earlier setting: the same ``ic/`` values written after another
+    history start a release a few ulps apart. A format-2 initialization file sets position,
+    orientation, velocity and rates outright (JSBSim's FGInitialCondition::Load_v2); the two
+    setters before it fix the flags that decide how later latitude and altitude writes are read.
+    """
+    fdm["ic/lat-gc-deg"] = 0.0
+    fdm["ic/h-sl-ft"] = 0.0
+    fdm["ic/targetNlf"] = 1.0
+    if not fdm.get_ic().load(str(CANONICAL_IC), False):
+        raise RuntimeError(f"JSBSim refused the initial-condition file {CANONICAL_IC}")
+
+
 class Props:
     """Cached property nodes of one FDM; reading or writing an unknown name raises KeyError."""
 

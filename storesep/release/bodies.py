@@ -11,7 +11,7 @@ from storesep.errors import InputError
 from storesep.inherited import inherited
 from storesep.kernels import step as kernel
 from storesep.models.carriage import store_carriage
-from storesep.models.fdm import Props, new_fdm
+from storesep.models.fdm import Props, canonical_ic, new_fdm
 from storesep.models.geometry import CarrierGeometry, Station, load_geometry
 from storesep.release.carried import set_point_masses
 from storesep.models.store import MassProperties, load_store, mass_properties
@@ -145,6 +145,7 @@ def new_store(scn: Scenario) -> Store:
     tables = store_tables(scn)
     got = _take_loaded("store", scn.store_model, tables)
     fdm, props = got if got else load_store(scn.store_model, tables_dir=tables)
+    canonical_ic(fdm)  # the case's start independent of what the FDM held before
     set_properties(scn, props, scn.store_properties, "store_properties")
     fdm.set_dt(scn.dt_s)
     fdm.run_ic()
@@ -156,6 +157,7 @@ def setup_aircraft(scn: Scenario, before_trim=None, trim_start=None):
     ``trim_start``: where the trim's Newton starts (storesep.trimming.solve.TrimStart)."""
     got = _take_loaded("aircraft", scn.aircraft)
     fdm = got[0] if got else new_fdm(scn.aircraft)
+    canonical_ic(fdm)  # the case's start independent of what the FDM held before
     fdm.set_dt(scn.dt_s)
     props = Props(fdm)
     # The ejector reaction's force samples (ejector.NodeSampler) are exact for one rate
