@@ -8,7 +8,6 @@ import dataclasses
 import os
 import shutil
 
-import numpy as np
 import pytest
 
 from storesep.clearance import model
