@@ -109,7 +109,15 @@ def _frozen(a) -> np.ndarray:
 
 def _file_key(kind: str, path, *more):
     stamp = file_stamp(path)
-    return None if stamp is None else (kind, str(path), stamp, *more)
+    return None if stamp is None or None in more else (kind, str(path), stamp, *more)
+
+
+def _every_field(value) -> bytes | None:
+    """``value`` pickled: equal bytes for equal fields (None if it cannot be pickled: not kept)."""
+    try:
+        return pickle.dumps(value)
+    except (pickle.PicklingError, TypeError, AttributeError):
+        return None
 
 
 def _store_box_specs(path) -> list[tuple]:
@@ -199,7 +207,7 @@ def _carrier_parts(path, geom: CarrierGeometry):
 
 def load_clearance(carrier: str, store_model: str, store_cg_x_in: float, geom: CarrierGeometry) -> ClearanceConfig:
     path = model_dir(carrier) / "clearance.toml"
-    part_f, store_f, before, others, listed = _kept(_file_key("carrier", path, pickle.dumps(geom)),
+    part_f, store_f, before, others, listed = _kept(_file_key("carrier", path, _every_field(geom)),
                                                     lambda: _carrier_parts(path, geom))
     parts = list(before)
     sboxes = store_boxes(store_model, store_cg_x_in)

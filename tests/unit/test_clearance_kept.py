@@ -80,3 +80,16 @@ def test_a_case_cannot_change_the_kept_boxes(carrier):
         b.half_extent_ft[0] = 99.0  # the case's own, scaled by the safety factor
     cfg.parts.clear()  # and its own list
     assert _as_numbers(model.load_clearance("f16", "eglin_store", 55.0, geom)) == want
+
+
+class _Unpicklable:
+    def __reduce__(self):
+        raise TypeError("not picklable")
+
+
+def test_a_geometry_that_cannot_be_keyed_is_read_each_time(carrier):
+    geom = load_geometry()
+    odd = dataclasses.replace(geom, path=_Unpicklable())
+    assert _as_numbers(model.load_clearance("f16", "eglin_store", 55.0, odd)) == \
+        _as_numbers(model.load_clearance("f16", "eglin_store", 55.0, geom))
+    assert [k[0] for k in model._KEPT] == ["store", "carrier"]  # the store's and the readable geometry's
