@@ -18,6 +18,7 @@ import os
 import pickle
 import selectors
 import signal
+import struct
 import sys
 import traceback
 
@@ -171,3 +172,186 @@ def stream(func, jobs, workers: int, lost=None):
 
 
 _END = object()
+
+
+# -- long-lived workers ---------------------------------------------------------------------
+# A message on a worker's pipes: its length (8 bytes, little-endian) and the pickle.
+_LENGTH = struct.Struct("<Q")
+
+
+def _send(fd: int, obj) -> None:
+    data = pickle.dumps(obj)
+    view = memoryview(_LENGTH.pack(len(data)) + data)
+    while view:
+        view = view[os.write(fd, view):]
+
+
+def _read_exactly(fd: int, n: int) -> bytes | None:
+    chunks, got = [], 0
+    while got < n:
+        b = os.read(fd, min(n - got, 1 << 20))
+        if not b:
+            return None
+        chunks.append(b)
+        got += len(b)
+    return b"".join(chunks)
+
+
+def _receive(fd: int):
+    """The next message on ``fd``, or _END when the other end closed it."""
+    head = _read_exactly(fd, _LENGTH.size)
+    if head is None:
+        return _END
+    data = _read_exactly(fd, _LENGTH.unpack(head)[0])
+    return _END if data is None else pickle.loads(data)
+
+
+# How a worker flies a job: "reuse" and stay; "probe": fly it, give the models back, fly it again,
+# and stay only when both results are the same bytes; "once": fly it and end.
+REUSE, PROBE, ONCE = "reuse", "probe", "once"
+
+
+def _attempt(func, job) -> tuple:
+    try:
+        return ("ok", func(job))
+    except BaseException as exc:  # noqa: BLE001 - carried to the parent
+        return ("error", f"{type(exc).__name__}: {exc}\n{traceback.format_exc()}")
+
+
+def _given_back(between) -> bool:
+    try:
+        return bool(between())
+    except BaseException:  # noqa: BLE001 - not reusable; the parent forks another
+        return False
+
+
+def _serve(func, between, jobs_fd: int, results_fd: int) -> None:
+    """A worker's life: each (job, how) read, flown as ``how`` says (REUSE, PROBE, ONCE) and its
+    result sent back as (kind, value, reusable); it ends when its jobs pipe closes or it is not
+    reusable."""
+    while (message := _receive(jobs_fd)) is not _END:
+        job, how = message
+        out = _attempt(func, job)
+        reusable = how != ONCE and _given_back(between)
+        if reusable and how == PROBE:
+            again = _attempt(func, job)
+            reusable = _given_back(between) and pickle.dumps(again) == pickle.dumps(out)
+        _send(results_fd, out + (reusable,))
+        if not reusable:
+            return
+
+
+def _start_worker(func, between, others=()) -> tuple[int, int, int]:
+    """Fork a long-lived worker; returns (pid, write end of its jobs, read end of its results).
+    ``others``: the pipe ends this process holds for its other workers, closed in the new one
+    (a worker holding another's jobs pipe open would keep it from ever seeing its end)."""
+    jobs_r, jobs_w = os.pipe()
+    res_r, res_w = os.pipe()
+    pid = os.fork()
+    if pid == 0:
+        code = 0
+        try:
+            for fd in (jobs_w, res_r, *others):
+                os.close(fd)
+            _serve(func, between, jobs_r, res_w)
+        except BaseException:  # noqa: BLE001
+            code = 1
+        finally:
+            os._exit(code)
+    os.close(jobs_r)
+    os.close(res_w)
+    return pid, jobs_w, res_r
+
+
+def stream_reusing(func, jobs, workers: int, between, lost=None, key=None, refused=None):
+    """``func(job)`` for every job, in completion order, as ``stream`` gives them, but run by at
+    most ``workers`` long-lived children forked from this process, each flying job after job:
+    no fork and exit per job. ``between()`` runs in a worker after each job and returns whether
+    the worker is as it was forked (storesep.parallel.pristine.give_back); a worker that is not,
+    or that died, is replaced by a new fork.
+
+    Whether a kind of job leaves its worker as it was is measured, not assumed: the first job of
+    each ``key(job)`` (default: one kind for all) is flown twice by its worker, given back in
+    between, and that kind is reused only when the two results are the same bytes; otherwise its
+    jobs run one per fresh fork, as ``stream`` runs them, and the key is added to ``refused`` (a
+    set) when given. ``lost(job, reason)``: as for ``stream``."""
+    sel = selectors.DefaultSelector()
+    todo = iter(jobs)
+    kind_of = key or (lambda job: None)
+    verdict: dict = {}  # key -> True (reused), False (one fork a job); absent: not probed yet
+    idle: list[tuple[int, int, int]] = []
+    busy: dict[int, tuple[tuple[int, int, int], object, str]] = {}  # results fd -> (worker, job, how)
+
+    def end(worker, kill=False) -> int:
+        pid, jobs_w, res_r = worker
+        os.close(jobs_w)
+        if kill:
+            try:
+                os.kill(pid, signal.SIGTERM)
+            except ProcessLookupError:
+                pass
+        if res_r in busy:
+            sel.unregister(res_r)
+            del busy[res_r]
+        os.close(res_r)
+        try:
+            return os.waitpid(pid, 0)[1]
+        except ChildProcessError:
+            return 0
+
+    def dispatch() -> bool:
+        job = next(todo, _END)
+        if job is _END:
+            return False
+        k = kind_of(job)
+        how = PROBE if k not in verdict else REUSE if verdict[k] else ONCE
+        if idle:
+            worker = idle.pop()
+        else:
+            held = [fd for _, w, r in idle + [b[0] for b in busy.values()] for fd in (w, r)]
+            worker = _start_worker(func, between, held)
+        _send(worker[1], (job, how))
+        busy[worker[2]] = (worker, job, how)
+        sel.register(worker[2], selectors.EVENT_READ)
+        return True
+
+    try:
+        for _ in range(max(1, workers)):
+            if not dispatch():
+                break
+        while busy:
+            for fd, _ in sel.select():
+                worker, job, how = busy[fd.fd]
+                message = _receive(fd.fd)
+                if message is _END:  # the worker died during its job
+                    reason = death_reason(end(worker))
+                    if lost is None:
+                        raise TaskLost(reason)
+                    dispatch()
+                    yield lost(job, reason)
+                    continue
+                kind, value, reusable = message
+                sel.unregister(fd.fd)
+                del busy[fd.fd]
+                if how == PROBE:  # one probe that fails refuses the kind
+                    verdict[kind_of(job)] = verdict.get(kind_of(job), True) and reusable
+                    if not reusable and refused is not None:
+                        refused.add(kind_of(job))
+                if reusable:
+                    idle.append(worker)
+                else:
+                    end(worker)
+                dispatch()
+                if kind == "ok":
+                    yield value
+                    continue
+                first = value.splitlines()[0] if value else "unknown error"
+                if lost is None:
+                    raise TaskLost(f"worker error: {first}", value)
+                yield lost(job, f"worker error: {first}")
+    finally:
+        for worker, _, _ in list(busy.values()):  # stopped early: end our own children
+            end(worker, kill=True)
+        for worker in idle:
+            end(worker)
+        sel.close()
