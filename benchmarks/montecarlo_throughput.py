@@ -1,14 +1,16 @@
 """Monte Carlo throughput against the floor that its two JSBSim models set, both measured in one
 run: releases per second on WORKERS local workers, on a sample of the shipped cruise Monte Carlo
 (data/montecarlo/cruise_dispersions.toml: 18 dispersed inputs, 3 s runs at the Monte Carlo
-default step of 1/300 s, pristine fork per release), and the projected time for 10,000 releases
-(target: at most 10 minutes on this 2-core machine).
+default step of 1/300 s, on long-lived workers that give their models back after each release),
+and the projected time for 10,000 releases (target: at most 10 minutes on this 2-core machine).
 
-    python benchmarks/montecarlo_throughput.py [N=300] [WORKERS=2]
+    python benchmarks/montecarlo_throughput.py [N=300] [WORKERS=2] [--fork-per-release]
+
+``--fork-per-release``: each release in a child forked for it alone instead (as a sweep flies).
 
 The whole Monte Carlo call is timed (sampling, model loading, every release, the CSV, the
-summary; figures off), and the CPU it took per release, in the forked children (user and
-system: fork, copy-on-write faults and exit included) and in the parent.
+summary; figures off), and the CPU it took per release, in the forked workers (user and
+system: forks, copy-on-write faults and exits included) and in the parent.
 
 The floor: what the two JSBSim models' own steps alone allow. WORKERS forked children at once
 (so that they share the machine as the Monte Carlo's workers do) each fly the base release once,
@@ -73,41 +75,41 @@ def floor_per_s(scn, workers: int) -> tuple[float, int, float, float]:
             statistics.median(c for _, _, c in got) * 1e3)
 
 
-def timing_forks() -> list:
-    """The perf_counter times at which the Monte Carlo forks its children and reaps each one."""
+def timing_releases(fork_per_release: bool) -> list:
+    """The perf_counter times at which the Monte Carlo's releases start ("fork": its first worker
+    forked) and end ("reap": each result received). ``fork_per_release``: fly them as the sweep
+    does, each in a child of its own (forking.stream), for comparison."""
     times = []
-    start, finish = forking.start, forking.finish
+    reusing = forking.stream_reusing
 
-    @functools.wraps(start)
-    def timed_start(func, job):
+    @functools.wraps(reusing)
+    def timed(func, jobs, workers, between, lost=None):
         times.append(("fork", time.perf_counter()))
-        return start(func, job)
-
-    @functools.wraps(finish)
-    def timed_finish(pid, data):
-        try:
-            return finish(pid, data)
-        finally:
+        gen = forking.stream(func, jobs, workers, lost=lost) if fork_per_release else reusing(
+            func, jobs, workers, between, lost=lost)
+        for result in gen:
             times.append(("reap", time.perf_counter()))
+            yield result
 
-    forking.start, forking.finish = timed_start, timed_finish
+    forking.stream_reusing = timed
     return times
 
 
 def main():
-    n = int(sys.argv[1]) if len(sys.argv) > 1 else 300
-    workers = int(sys.argv[2]) if len(sys.argv) > 2 else 2
+    args = [a for a in sys.argv[1:] if a != "--fork-per-release"]
+    n = int(args[0]) if args else 300
+    workers = int(args[1]) if len(args) > 1 else 2
     cfg = read_config(CONFIG, n=n)
     scn = base_scenario(cfg)
     print(f"load average before: {os.getloadavg()[0]:.2f} ({os.cpu_count()} cores)")
     floor0, steps, us0, cpu_ms0 = floor_per_s(scn, workers)
-    forks = timing_forks()
+    forks = timing_releases("--fork-per-release" in sys.argv)
     with tempfile.TemporaryDirectory() as tmp:
         kids0, t0, cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN), time.perf_counter(), time.process_time()
         s = run_montecarlo(cfg, tmp, workers=workers, figures=False, progress=False)
         wall, cpu = time.perf_counter() - t0, time.process_time() - cpu0
         kids1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    forking.start, forking.finish = forking.start.__wrapped__, forking.finish.__wrapped__
+    forking.stream_reusing = forking.stream_reusing.__wrapped__
     first_fork = min(t for k, t in forks if k == "fork")
     last_reap = max(t for k, t in forks if k == "reap")
     kids = (kids1.ru_utime + kids1.ru_stime) - (kids0.ru_utime + kids0.ru_stime)
@@ -118,7 +120,7 @@ def main():
     print(f"load average after: {os.getloadavg()[0]:.2f}")
     print(f"{n} releases ({s['runs_flown']} flown, {s['runs_failed']} failed), dt {cfg.dt_s:.6g} s, "
           f"{workers} workers: {wall:.1f} s")
-    print(f"serial wall time: {first_fork - t0:.2f} s before the first fork (sampling, models, hashes), "
+    print(f"serial wall time: {first_fork - t0:.2f} s before the first release (sampling, models, hashes), "
           f"{t0 + wall - last_reap:.2f} s after the last release (the CSV in run order, the summary)")
     print(f"CPU per release: {kids / n * 1e3:.1f} ms in the children (of it {kids_sys / n * 1e3:.1f} ms system), "
           f"{cpu / n * 1e3:.1f} ms in the parent (the study's set-up included)")

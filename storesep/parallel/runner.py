@@ -96,12 +96,16 @@ def prepare_fork(models=None) -> None:
 
 
 @contextmanager
-def stream(func, jobs, workers: int = 1, executor=None, models=None, lost=None):
+def stream(func, jobs, workers: int = 1, executor=None, models=None, lost=None, reuse_key=None):
     """Yields an iterator of ``func(job)`` over ``jobs``, in completion order (results that must
     be matched to their jobs carry a key). ``executor(jobs, func)``, when given, runs them
     instead (e.g. on a Dask cluster). ``models``: what the forked children fly (prepare_fork).
     ``lost(job, reason)``: the result of a job whose process died or raised, so that one job's
-    death is that job's result and the others go on (forking.stream)."""
+    death is that job's result and the others go on (forking.stream). ``reuse_key``, when given: the
+    jobs run in long-lived forked workers that give their models back after each, a kind of job
+    (``reuse_key(job)``, e.g. its configuration) reused once measured to fly again bit for bit
+    (forking.stream_reusing, pristine.give_back); for jobs that leave nothing else behind (a
+    release without figures)."""
     pool = None
     try:
         if executor is not None:
@@ -109,7 +113,10 @@ def stream(func, jobs, workers: int = 1, executor=None, models=None, lost=None):
             yield executor(jobs, func) if lost is None else executor(jobs, func, lost=lost)
         elif pristine.fork_available():
             prepare_fork(models)
-            gen = forking.stream(func, jobs, workers, lost=lost)
+            if reuse_key is not None:
+                gen = forking.stream_reusing(func, jobs, workers, pristine.give_back, lost=lost, key=reuse_key)
+            else:
+                gen = forking.stream(func, jobs, workers, lost=lost)
             try:
                 yield gen
             finally:

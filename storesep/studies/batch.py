@@ -133,15 +133,15 @@ class Batch:
                 self.bar.set_postfix_str(self.label(row), refresh=False)
         return text
 
-    def fly(self, func, jobs, workers: int = 1, executor=None, models=None, lost=None, row_of=None):
-        """``func(job)`` over ``jobs`` (storesep.parallel.runner.stream); yields each result as it
-        finishes, after its row is added: the result itself, or ``row_of(result)`` (e.g. a
-        storesep.release.metrics.CaseResult's row)."""
+    def fly(self, func, jobs, workers: int = 1, executor=None, models=None, lost=None, row_of=None, reuse_key=None):
+        """``func(job)`` over ``jobs`` (storesep.parallel.runner.stream; ``reuse_key``: its
+        long-lived workers); yields each result as it finishes, after its row is added: the
+        result itself, or ``row_of(result)`` (e.g. a storesep.release.metrics.CaseResult's row)."""
         if not jobs:
             return
         from storesep.parallel.runner import stream
 
-        with stream(func, jobs, workers, executor, models=models, lost=lost) as rows:
+        with stream(func, jobs, workers, executor, models=models, lost=lost, reuse_key=reuse_key) as rows:
             for result in rows:
                 self.add(result if row_of is None else row_of(result))
                 yield result

@@ -309,6 +309,7 @@ def run_montecarlo(cfg: MonteCarloConfig, out_dir, workers: int = 1, figures: bo
 def _run_locked(cfg: MonteCarloConfig, out: Path, workers, figures, progress, executor, lock) -> dict:
     from storesep.parallel import pristine
     from storesep.parallel.runner import configurations, prepare_fork
+    from storesep.release.bodies import configuration_key
     from storesep.release.coupler import failure_outcome
 
     base = base_scenario(cfg)
@@ -338,7 +339,9 @@ def _run_locked(cfg: MonteCarloConfig, out: Path, workers, figures, progress, ex
             batch.add(run_row(CaseResult({"run": run, **flown}, failure_outcome(exc), fingerprint)))
         flyable = [j for j in pending if not isinstance(j[1], InputError)]
         fly = functools.partial(run_one, trim_from=trim_from)
-        for _ in batch.fly(fly, flyable, workers, executor, models=configurations([base]), lost=lost_run):
+        # Long-lived workers: a run draws no figure, and its models go back as loaded after it.
+        for _ in batch.fly(fly, flyable, workers, executor, models=configurations([base]), lost=lost_run,
+                           reuse_key=lambda job: configuration_key(job[1])):
             pass
     ordered = batch.rewrite([str(j[0]) for j in jobs], "run order")
     summary = summarize(ordered, cfg)
