@@ -5,7 +5,6 @@ their initial condition canonical (storesep.models.fdm.canonical_ic). Flown here
 configurations and the carrier's modes, each case after other cases of its own models."""
 
 import math
-import sys
 
 import pytest
 
