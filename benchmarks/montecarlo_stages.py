@@ -1,17 +1,18 @@
 """Where a Monte Carlo release's time goes: the CPU of each stage of a release of the shipped cruise
-Monte Carlo (data/montecarlo/cruise_dispersions.toml, 3 s at 1/300 s), each release in a child
-forked from a parent that holds the pristine models, as `storesep montecarlo` flies them, one at
-a time (so that the stages are not mixed with another release's).
+Monte Carlo (data/montecarlo/cruise_dispersions.toml, 3 s at 1/300 s), flown one after another by
+one long-lived worker forked from a parent that holds the pristine models, each release's models
+given back after it (storesep.parallel.pristine.give_back), as `storesep montecarlo` flies them.
 
-    python benchmarks/montecarlo_stages.py [N=30]
+    python benchmarks/montecarlo_stages.py [N=30] [--fork-per-release]
 
-In the child each stage's function is wrapped and timed with process_time (user and system:
-copy-on-write faults included); the child's whole CPU (its start, the result's pickling and
-its exit included) comes from the parent's RUSAGE_CHILDREN; the parent times its fork and what
-it does with a row (formatting, appending to runs.csv). After its release each child also
-steps its two FDMs bare for the release's number of steps: the floor the JSBSim models set
-(not part of the release). Prints a table of medians over the N releases, ms and share of the
-whole; the last line ends in the floor's share of a release.
+In the worker each stage's function is wrapped and timed with process_time (user and system:
+copy-on-write faults included), and the give-back; the parent times what it does with a row
+(formatting, appending to runs.csv). After its release the worker also steps its two FDMs bare
+for the release's number of steps: the floor the JSBSim models set (not part of the release).
+``--fork-per-release``: each release in a child forked for it alone (as a sweep flies them); the
+child's whole CPU (its start, the result's pickling and its exit included) then comes from the
+parent's RUSAGE_CHILDREN, and the parent's fork is timed. Prints a table of medians over the N
+releases, ms and share of the whole; the last line ends in the floor's share of a release.
 """
 
 import functools
@@ -70,22 +71,36 @@ def _wrap(times: dict, module: str, name: str, stage: str) -> None:
     setattr(mod, name, timed)
 
 
-def child(job, trim_from=None):
-    times: dict[str, float] = {}
-    for w in WRAPPED:
-        _wrap(times, *w)
+_TIMES: dict[str, float] = {}
+_KEPT: list = []  # the release's result, its FDMs kept for the floor
+
+
+def _instrument() -> None:
+    """Wrap the stages (once per process: a worker flies many releases)."""
     from storesep.release import coupler
 
+    for w in WRAPPED:
+        _wrap(_TIMES, *w)
     keep = coupler.run_release
 
     def release_keeping_fdms(scn, **kwargs):
-        return keep(scn, keep_fdms=True, **kwargs)
+        _KEPT.append(keep(scn, keep_fdms=True, **kwargs))
+        return _KEPT[-1]
 
-    fdms = []
-    coupler.run_release = lambda scn, **kw: fdms.append(release_keeping_fdms(scn, **kw)) or fdms[-1]
+    coupler.run_release = release_keeping_fdms
+
+
+def child(job, trim_from=None):
+    if not _TIMES.get("instrumented"):
+        _instrument()
+    _TIMES.clear()
+    _TIMES["instrumented"] = 1.0
+    _KEPT.clear()
     row = mc.run_one(job, trim_from)
-    if fdms:  # the floor: the two FDMs stepped bare for the release's number of steps
-        res = fdms[0]
+    times = dict(_TIMES)
+    del times["instrumented"]
+    if _KEPT:  # the floor: the two FDMs stepped bare for the release's number of steps
+        res = _KEPT.pop()
         c0 = time.process_time()
         for fdm in res.info["fdms"]:
             for _ in range(res.info["loop_steps"]):
@@ -95,8 +110,25 @@ def child(job, trim_from=None):
     return times, row
 
 
+def reused_worker(jobs, trim_from) -> list:
+    """In one forked child: every job's stage times, the give-back timed after each."""
+    from storesep.parallel import pristine
+
+    out = []
+    for job in jobs:
+        times, row = child(job, trim_from)
+        c0 = time.process_time()
+        if not pristine.give_back():
+            raise RuntimeError("the models could not be given back")
+        times["worker: the models given back"] = time.process_time() - c0
+        out.append((times, row))
+    return out
+
+
 def main():
-    n = int(sys.argv[1]) if len(sys.argv) > 1 else 30
+    args = [a for a in sys.argv[1:] if a != "--fork-per-release"]
+    fork_per_release = "--fork-per-release" in sys.argv
+    n = int(args[0]) if args else 30
     cfg = read_config(ROOT / "data" / "montecarlo" / "cruise_dispersions.toml", n=n)
     base = mc.base_scenario(cfg)
     runner.prepare_fork(runner.configurations([base]))
@@ -108,31 +140,41 @@ def main():
     print(f"load average before: {os.getloadavg()[0]:.2f} ({os.cpu_count()} cores)")
     with tempfile.TemporaryDirectory() as tmp:
         appender = RowAppender(Path(tmp) / "runs.csv", mc.RUN_COLUMNS, fsync_every_s=2.0, what="run")
-        for job in jobs:
-            kids0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-            c0 = time.process_time()
-            pid, fd = forking.start(functools.partial(child, trim_from=trim_from), job)
-            fork_s = time.process_time() - c0
-            with os.fdopen(fd, "rb") as fh:
-                data = fh.read()
-            times, row = forking.finish(pid, data)
-            kids1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+
+        def appended(times, row):
             c0 = time.process_time()
             appender.add({c: cell(row.get(c), True) for c in mc.RUN_COLUMNS})
             times["parent: the row formatted and appended"] = time.process_time() - c0
-            times["parent: fork"] = fork_s
-            times["child"] = (kids1.ru_utime + kids1.ru_stime) - (kids0.ru_utime + kids0.ru_stime)
             for k, v in times.items():
                 per.setdefault(k, []).append(v)
+
+        if fork_per_release:
+            for job in jobs:
+                kids0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+                c0 = time.process_time()
+                pid, fd = forking.start(functools.partial(child, trim_from=trim_from), job)
+                fork_s = time.process_time() - c0
+                with os.fdopen(fd, "rb") as fh:
+                    data = fh.read()
+                times, row = forking.finish(pid, data)
+                kids1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+                times["parent: fork"] = fork_s
+                times["child"] = (kids1.ru_utime + kids1.ru_stime) - (kids0.ru_utime + kids0.ru_stime)
+                appended(times, row)
+        else:
+            for times, row in forking.run(functools.partial(reused_worker, trim_from=trim_from), jobs):
+                appended(times, row)
         appender.close()
     med = {k: statistics.median(v) * (1 if k == "steps" else 1e3) for k, v in per.items()}
     flight_python = med["flight loop"] - med["free flight in C (free_run)"]
     parts = list(dict.fromkeys(stage for _, _, stage in WRAPPED if stage not in ("run_one", "run_release", "flight loop")))
     aircraft = med["aircraft set-up and trim"] - med["trim (Newton from the base's trim)"]
     rest = med["run_release"] - sum(med[k] for k in parts if k != "trim (Newton from the base's trim)") - flight_python
-    child_outside = med["child"] - med["floor"] - med["run_one"]
-    rows = [("parent: fork", med["parent: fork"]),
-            ("child: start, result, exit (outside run_one)", child_outside)]
+    if fork_per_release:
+        rows = [("parent: fork", med["parent: fork"]),
+                ("child: start, result, exit (outside run_one)", med["child"] - med["floor"] - med["run_one"])]
+    else:
+        rows = [("worker: the models given back", med["worker: the models given back"])]
     for k in parts:
         if k == "aircraft set-up and trim":
             rows.append(("aircraft set-up (before and after the trim)", aircraft))
