@@ -108,8 +108,8 @@ class Estimate:
         r_max = float(np.max(self.shape.radius_ft))
         return transonic.nose_wave_drag(mach, critical, half_angle) * math.pi * r_max ** 2 / self.shape.s_ref_ft2
 
-    def axial_zero(self, mach: float) -> float:
-        """CA at zero incidence, the nose leading (module docstring), on the store's reference area."""
+    def _drag_areas_ft2(self, mach: float) -> tuple[float, float, float]:
+        """(body friction, fins' friction, base pressure) of CA(0) as drag areas D/q, ft^2."""
         s, f = self.shape, self.spec.fins
         reynolds = DENSITY_SLUG_FT3 * mach * SOUND_SPEED_FPS * s.length_ft / VISCOSITY_SLUG_FT_S
         cf = friction_coefficient(reynolds, mach)
@@ -123,7 +123,20 @@ class Estimate:
         if base_ft2 > 0:
             cd_f_base = body / base_ft2  # the forebody's friction drag on the base area
             base = 0.029 / math.sqrt(cd_f_base) * base_ft2
-        return (body + fins + base) / s.s_ref_ft2 + self.wave_drag(mach)
+        return body, fins, base
+
+    def axial_parts(self, mach: float) -> dict[str, float]:
+        """The terms of CA(0) on the store's reference area (module docstring): the body's and the
+        fins' friction with their form factors, the base pressure, the forebody's wave drag."""
+        body, fins, base = self._drag_areas_ft2(mach)
+        s_ref = self.shape.s_ref_ft2
+        return {"friction_body": body / s_ref, "friction_fins": fins / s_ref, "base": base / s_ref,
+                "wave": self.wave_drag(mach)}
+
+    def axial_zero(self, mach: float) -> float:
+        """CA at zero incidence, the nose leading (module docstring), on the store's reference area."""
+        body, fins, base = self._drag_areas_ft2(mach)
+        return (body + fins + base) / self.shape.s_ref_ft2 + self.wave_drag(mach)
 
     def axial(self, mach, alpha_deg):
         """CA at the store's total angle of attack ``alpha_deg`` (nose leading): CA(0) cos(alpha)."""
