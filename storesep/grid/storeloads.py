@@ -212,14 +212,17 @@ class StoreLoads:
     local air at the sample points (store body axes)."""
 
     def __init__(self, shape: StoreShape | None = None, boattail_loss: bool = False, cross_every: int = 3,
-                 cross_fraction: float = 0.5, axial=None, fin_stall: bool = False):
+                 cross_fraction: float = 0.5, axial=None, fin_stall: bool = False,
+                 fin_crossflow_cd: float = FLAT_PLATE_CD):
         """``axial(mach, alpha_deg)``: the store's isolated axial force coefficient at zero sideslip
         (default: the Eglin store's reference table, ``isolated.beta0``); ``fin_stall``: each fin's
         normal force as cna sin(i) cos(i) + a flat plate's crossflow drag sin^2(i) in its incidence i
-        (default: cna i, the linear form, which a fin at a large incidence overshoots)."""
+        (default: cna i, the linear form, which a fin at a large incidence overshoots), with
+        ``fin_crossflow_cd`` the crossflow drag coefficient on the fin's area (default the flat plate's)."""
         self.shape = shape or eglin_shape()
         self.axial = axial or (lambda mach, alpha_deg: isolated.beta0("CAT", mach, alpha_deg))
         self.fin_stall = fin_stall
+        self.fin_crossflow_cd = fin_crossflow_cd
         s = self.shape
         area = math.pi * s.radius_ft ** 2
         if not boattail_loss:
@@ -324,7 +327,8 @@ class StoreLoads:
             qr = np.sum(vf[..., i, :] ** 2, axis=-1)
             if self.fin_stall:
                 ang = np.arctan2(vn, vf[..., i, 0])  # incidence, +-180 deg (the fin trailing edge first beyond 90)
-                shape_fn = cna * np.sin(ang) * np.cos(ang) + FLAT_PLATE_CD * np.sin(ang) * np.abs(np.sin(ang))
+                shape_fn = (cna * np.sin(ang) * np.cos(ang)
+                            + self.fin_crossflow_cd * np.sin(ang) * np.abs(np.sin(ang)))
             else:
                 shape_fn = cna * np.arctan2(vn, ut)  # local incidence of the fin
             f = -qr * shape_fn * self.fin_area / sref  # along +n; opposes the normal velocity
