@@ -7,7 +7,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from storesep.stores.validation import comparison
+from storesep.paths import PROJECT_ROOT
+from storesep.stores import estimate_alternatives as alt
+from storesep.stores.eglin import eglin_spec
+from storesep.stores.estimate import Estimate
+from storesep.stores.validation import MACHS, comparison
 
 ROWS = comparison()
 
@@ -69,3 +73,46 @@ def test_axial_force_at_zero_alpha_transonic():
     assert r["CA_estimate"] == pytest.approx(r["CA_table"], rel=0.25)
     assert r["CA_estimate"] < r["CA_table"]
     assert r["CA_estimate"] > 2.5 * sub["CA_estimate"]
+
+
+# The published alternatives docs/store_estimate.md measured and did not adopt
+# (storesep.stores.estimate_alternatives): what the page says of each holds.
+EST = Estimate(eglin_spec(MACHS))
+AXIAL = {r["mach"]: r for r in alt.axial_rows(EST)}
+FINS = alt.fin_rows(EST)
+
+
+def _fin(m, a):
+    return next(r for r in FINS if r["mach"] == m and r["alpha_deg"] == a)
+
+
+def test_fleeman_base_drag_closes_the_transonic_point_only_by_breaking_the_subsonic_one():
+    """Fleeman's coast base drag on the base area, in place of Hoerner's: M0.95 within 5 % of the
+    table, M0.85 more than 50 % above it (its base drag 2.5x Hoerner's for this boattailed,
+    long-forebody store); Niskanen's boattail rule adds under 0.005 at either."""
+    sub, tra = AXIAL[0.85], AXIAL[0.95]
+    assert tra["fleeman"] == pytest.approx(tra["table"], rel=0.05)
+    assert sub["fleeman"] > 1.5 * sub["table"]
+    assert sub["estimate"] == pytest.approx(sub["table"], rel=0.20)
+    for r in (sub, tra):
+        assert 0.0 <= r["fleeman_boattail"] - r["fleeman"] < 0.005
+
+
+def test_fin_crossflow_without_carryover_trades_the_subsonic_moment_for_cn_at_20_deg():
+    """The fins' sin^2 term with K_W(B) only, or with no interference: CN at M0.85 20 deg nearer the
+    table than the estimate's (+24 %), but the subsonic moment at 10 deg, within 5 % with both factors,
+    more than 15 % low, and CN at M0.95 45 deg more than 15 % low."""
+    base = "K_W(B) + K_B(W)"
+    r20, r10, r45 = _fin(0.85, 20.0), _fin(0.85, 10.0), _fin(0.95, 45.0)
+    assert r10[f"CLM {base}"] == pytest.approx(r10["CLM_table"], rel=0.05)
+    for v in ("K_W(B) only", "none"):
+        assert abs(r20[f"CN {v}"] / r20["CN_table"] - 1) < abs(r20[f"CN {base}"] / r20["CN_table"] - 1)
+        assert abs(r10[f"CLM {v}"]) < 0.85 * abs(r10["CLM_table"])
+        assert r45[f"CN {v}"] < 0.85 * r45["CN_table"]
+
+
+def test_the_alternatives_tables_of_the_page_are_the_commands():
+    doc = (PROJECT_ROOT / "docs" / "store_estimate.md").read_text(encoding="utf-8")
+    hint = "run python -m storesep.stores.estimate_alternatives, paste its tables"
+    assert alt.axial_markdown(alt.axial_rows(EST)) in doc, hint
+    assert alt.fin_markdown(FINS) in doc, hint

@@ -1,0 +1,127 @@
+"""Published alternatives to two parts of the geometry-only estimate, measured on the Eglin store
+against its third-party table and not adopted (docs/store_estimate.md, "Alternatives measured"):
+
+- **the base pressure** (CA at alpha 0): the estimate's is Hoerner's for a body with a turbulent
+  boundary layer (storesep.stores.estimate), Mach-independent. The alternative with a Mach number
+  in it is the tactical-missile coast correlation C_D,base = 0.12 + 0.13 M^2 below M1, 0.25 / M
+  above, on the base area (Fleeman, Tactical Missile Design, AIAA 2001, p. 23, as given by
+  Niskanen, OpenRocket technical documentation, 2013, section "Base drag"), alone and with the
+  boattail's pressure drag of the same documentation (section "Boattail pressure drag": the base
+  drag times (3 - gamma) / 2 on the base area for a boattail of length-to-height ratio
+  gamma = l / (d1 - d2) between 1 and 3, the whole below 1, none above 3);
+- **the fins' crossflow term** (CN and CLM, alpha 5-45 deg): the estimate carries each fin's
+  sin^2 term (FLAT_PLATE_CD, Hoerner's flat plate) into the body with both slender-body factors,
+  K_W(B) + K_B(W), as its linear lift (NACA Report 1307). The alternatives: the carry-over onto the
+  body K_B(W) left to the linear lift (it is the pressure field of a fin's bound circulation, which a
+  separated crossflow does not have), and the term with no interference at all. In a uniform stream
+  the fins' forces share one arm, so each is the estimate with the term's coefficient scaled by
+  K_W(B) / (K_W(B) + K_B(W)) or 1 / (K_W(B) + K_B(W)).
+
+    python -m storesep.stores.estimate_alternatives     # the two markdown tables of the page
+
+Core module: no JSBSim, no matplotlib.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+
+import numpy as np
+
+from storesep.grid import isolated as table
+from storesep.grid.storeloads import FLAT_PLATE_CD, StoreLoads
+from storesep.stores.eglin import eglin_spec
+from storesep.stores.estimate import Estimate
+from storesep.stores.transonic import NOSE_END_FRACTION
+from storesep.stores.validation import MACHS
+
+ALPHAS_DEG = (5.0, 10.0, 20.0, 45.0)  # the table's points of the normal-force goal
+FIN_VARIANTS = ("K_W(B) + K_B(W)", "K_W(B) only", "none")
+
+
+def fleeman_base(mach: float) -> float:
+    """The coast base drag coefficient on the base area (module docstring)."""
+    return 0.12 + 0.13 * mach * mach if mach < 1.0 else 0.25 / mach
+
+
+def boattail_factor(shape) -> float:
+    """(3 - gamma) / 2 held to 0..1, gamma = the boattail's length over its diameter change (from
+    where the radius last stands within NOSE_END_FRACTION of the largest to the base)."""
+    r, x = shape.radius_ft, shape.x_ft
+    r_max = float(np.max(r))
+    start = int(np.nonzero(r >= NOSE_END_FRACTION * r_max)[0][-1])
+    drop = 2.0 * (r_max - float(r[-1]))
+    if drop <= 0:
+        return 0.0
+    gamma = (float(x[-1]) - float(x[start])) / drop
+    return min(max((3.0 - gamma) / 2.0, 0.0), 1.0)
+
+
+def axial_rows(est: Estimate, machs=MACHS) -> list[dict]:
+    """Rows {mach, table, estimate, fleeman, fleeman_boattail}: CA at alpha 0."""
+    s = est.shape
+    base_ratio = math.pi * float(s.radius_ft[-1]) ** 2 / s.s_ref_ft2
+    rows = []
+    for m in machs:
+        p = est.axial_parts(m)
+        rest = p["friction_body"] + p["friction_fins"] + p["wave"]
+        fleeman = rest + fleeman_base(m) * base_ratio
+        rows.append({"mach": m, "table": float(table.coefficients(m, 0.0, 0.0)["CAT"]),
+                     "estimate": est.axial_zero(m), "fleeman": fleeman,
+                     "fleeman_boattail": fleeman + fleeman_base(m) * base_ratio * boattail_factor(s)})
+    return rows
+
+
+def fin_loads(est: Estimate) -> dict[str, StoreLoads]:
+    """The estimate's store loads with each interference of the fins' crossflow term (module docstring)."""
+    ld = est.loads
+    k = ld.kwb + ld.kbw
+    scale = {"K_W(B) + K_B(W)": 1.0, "K_W(B) only": ld.kwb / k, "none": 1.0 / k}
+    return {v: StoreLoads(est.shape, axial=est.axial, fin_stall=True, fin_crossflow_cd=FLAT_PLATE_CD * scale[v])
+            for v in FIN_VARIANTS}
+
+
+def fin_rows(est: Estimate, machs=MACHS, alphas_deg=ALPHAS_DEG) -> list[dict]:
+    """Rows {mach, alpha_deg, CN_table, CLM_table, CN <variant>, CLM <variant>} at beta 0."""
+    loads = fin_loads(est)
+    rows = []
+    for m in machs:
+        for a in alphas_deg:
+            t = table.coefficients(m, a, 0.0)
+            row = {"mach": m, "alpha_deg": a, "CN_table": float(t["CN"]), "CLM_table": float(t["CLM"])}
+            for v, ld in loads.items():
+                c = ld.uniform(a, 0.0, m)
+                row.update({f"CN {v}": float(c["CN"]), f"CLM {v}": float(c["CLM"])})
+            rows.append(row)
+    return rows
+
+
+def _pct(value: float, ref: float) -> str:
+    return f"{value:.3f} ({100.0 * (value / ref - 1.0):+.0f} %)"
+
+
+def axial_markdown(rows: list[dict]) -> str:
+    head = ("| Mach | CA table | estimate (Hoerner's base) | Fleeman's base | Fleeman's base and "
+            "Niskanen's boattail |")
+    lines = [head, "|" + "---|" * (head.count("|") - 1)]
+    for r in rows:
+        lines.append(f"| {r['mach']:g} | {r['table']:.3f} | {_pct(r['estimate'], r['table'])} | "
+                     f"{_pct(r['fleeman'], r['table'])} | {_pct(r['fleeman_boattail'], r['table'])} |")
+    return "\n".join(lines)
+
+
+def fin_markdown(rows: list[dict]) -> str:
+    head = ("| Mach | alpha deg | CN table | " + " | ".join(f"CN, {v}" for v in FIN_VARIANTS)
+            + " | CLM table | " + " | ".join(f"CLM, {v}" for v in FIN_VARIANTS) + " |")
+    lines = [head, "|" + "---|" * (head.count("|") - 1)]
+    for r in rows:
+        cn = " | ".join(_pct(r[f"CN {v}"], r["CN_table"]) for v in FIN_VARIANTS)
+        clm = " | ".join(_pct(r[f"CLM {v}"], r["CLM_table"]) for v in FIN_VARIANTS)
+        lines.append(f"| {r['mach']:g} | {r['alpha_deg']:g} | {r['CN_table']:.3f} | {cn} | {r['CLM_table']:.3f} | {clm} |")
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    estimate = Estimate(eglin_spec(MACHS))
+    sys.stdout.write(axial_markdown(axial_rows(estimate)) + "\n\n" + fin_markdown(fin_rows(estimate)) + "\n")
