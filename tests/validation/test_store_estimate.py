@@ -66,11 +66,11 @@ def test_axial_force_at_zero_alpha_subsonic():
 
 def test_axial_force_at_zero_alpha_transonic():
     """CA(0) at M0.95: the forebody's wave drag (storesep.stores.transonic) brings the estimate to
-    -20 % of the table (from -70 %), at the goal's edge but not inside it: asserted within 25 %
-    (the base pressure's Mach dependence and the boattail's shock are left out, both adding drag),
-    and the drag rise from M0.85 at least 2.5x (the table's 3.5x)."""
+    -20.1 % of the table (from -70 %), at the goal's edge but not inside it: asserted within 21 %
+    (the afterbody's transonic drag rise, the base pressure's and the boattail's shock, is left out,
+    adding drag), and the drag rise from M0.85 at least 2.5x (the table's 3.5x)."""
     r, sub = _row(0.95, 0.0), _row(0.85, 0.0)
-    assert r["CA_estimate"] == pytest.approx(r["CA_table"], rel=0.25)
+    assert r["CA_estimate"] == pytest.approx(r["CA_table"], rel=0.21)
     assert r["CA_estimate"] < r["CA_table"]
     assert r["CA_estimate"] > 2.5 * sub["CA_estimate"]
 
