@@ -213,16 +213,20 @@ class StoreLoads:
 
     def __init__(self, shape: StoreShape | None = None, boattail_loss: bool = False, cross_every: int = 3,
                  cross_fraction: float = 0.5, axial=None, fin_stall: bool = False,
-                 fin_crossflow_cd: float = FLAT_PLATE_CD):
+                 fin_crossflow_cd: float = FLAT_PLATE_CD, crossflow_cd=None):
         """``axial(mach, alpha_deg)``: the store's isolated axial force coefficient at zero sideslip
         (default: the Eglin store's reference table, ``isolated.beta0``); ``fin_stall``: each fin's
         normal force as cna sin(i) cos(i) + a flat plate's crossflow drag sin^2(i) in its incidence i
         (default: cna i, the linear form, which a fin at a large incidence overshoots), with
-        ``fin_crossflow_cd`` the crossflow drag coefficient on the fin's area (default the flat plate's)."""
+        ``fin_crossflow_cd`` the crossflow drag coefficient on the fin's area (default the flat plate's);
+        ``crossflow_cd(crossflow_mach)``: the body's viscous crossflow factor eta Cdc at each station's
+        crossflow Mach number (freestream Mach times the crossflow speed ratio; default
+        ETA_CROSSFLOW times CDC_CROSSFLOW at every crossflow Mach number)."""
         self.shape = shape or eglin_shape()
         self.axial = axial or (lambda mach, alpha_deg: isolated.beta0("CAT", mach, alpha_deg))
         self.fin_stall = fin_stall
         self.fin_crossflow_cd = fin_crossflow_cd
+        self.crossflow_cd = crossflow_cd
         s = self.shape
         area = math.pi * s.radius_ft ** 2
         if not boattail_loss:
@@ -307,7 +311,10 @@ class StoreLoads:
         # Viscous crossflow (Allen & Perkins): along minus the crossflow, q_crossflow / q = (w_c/U)^2
         # with w_c in freestream units already.
         wc = np.sqrt(v * v + w * w)
-        k = ETA_CROSSFLOW * CDC_CROSSFLOW * 2 * self.r_mid * self.dx / sref * wc
+        if self.crossflow_cd is None:
+            k = ETA_CROSSFLOW * CDC_CROSSFLOW * 2 * self.r_mid * self.dx / sref * wc
+        else:
+            k = self.crossflow_cd(mach * wc) * 2 * self.r_mid * self.dx / sref * wc
         dz_visc = -k * w
         dy_visc = -k * v
         fz_st = dz_pot + dz_visc
