@@ -15,9 +15,15 @@ against its third-party table and not adopted (docs/store_estimate.md, "Alternat
   body K_B(W) left to the linear lift (it is the pressure field of a fin's bound circulation, which a
   separated crossflow does not have), and the term with no interference at all. In a uniform stream
   the fins' forces share one arm, so each is the estimate with the term's coefficient scaled by
-  K_W(B) / (K_W(B) + K_B(W)) or 1 / (K_W(B) + K_B(W)).
+  K_W(B) / (K_W(B) + K_B(W)) or 1 / (K_W(B) + K_B(W));
+- **the body's viscous crossflow** (CN and CLM, alpha 5-75 deg): the estimate's is Allen & Perkins'
+  with the constants eta 0.65 and Cdc 1.2 (storesep.grid.storeloads). The alternative is DATCOM's
+  form of the same term (USAF Stability and Control DATCOM, 1978, section 4.2.1.2): eta against the
+  body's fineness ratio (figure 4.2.1.2-35a) and Cdc against the crossflow Mach number M sin(alpha)
+  (figure 4.2.1.2-35b, below M1; subcritical crossflow, the curve the figure gives), the figures'
+  points as Digital DATCOM tabulates them (its subroutine BODYRT), read linearly between points.
 
-    python -m storesep.stores.estimate_alternatives     # the two markdown tables of the page
+    python -m storesep.stores.estimate_alternatives     # the three markdown tables of the page
 
 Core module: no JSBSim, no matplotlib.
 """
@@ -37,7 +43,14 @@ from storesep.stores.transonic import NOSE_END_FRACTION
 from storesep.stores.validation import MACHS
 
 ALPHAS_DEG = (5.0, 10.0, 20.0, 45.0)  # the table's points of the normal-force goal
+CROSSFLOW_ALPHAS_DEG = (5.0, 10.0, 20.0, 45.0, 75.0)  # every point of the table above zero
 FIN_VARIANTS = ("K_W(B) + K_B(W)", "K_W(B) only", "none")
+# DATCOM figure 4.2.1.2-35a: eta against the body's fineness ratio (length over largest diameter).
+DATCOM_FINENESS = (2.0, 4.0, 8.0, 12.0, 16.0, 20.0, 24.0, 28.0)
+DATCOM_ETA = (0.56, 0.60, 0.66, 0.71, 0.74, 0.76, 0.775, 0.79)
+# DATCOM figure 4.2.1.2-35b: Cdc of a circular cylinder against the crossflow Mach number, below 1.
+DATCOM_CROSSFLOW_MACH = (0.0, 0.2, 0.3, 0.36, 0.4, 0.5, 0.6, 0.7, 0.77, 0.8, 0.86, 0.9, 0.98, 1.0)
+DATCOM_CDC = (1.2, 1.2, 1.21, 1.23, 1.27, 1.36, 1.5, 1.67, 1.75, 1.77, 1.8, 1.8, 1.8, 1.79)
 
 
 def fleeman_base(mach: float) -> float:
@@ -97,6 +110,33 @@ def fin_rows(est: Estimate, machs=MACHS, alphas_deg=ALPHAS_DEG) -> list[dict]:
     return rows
 
 
+def datcom_eta(shape) -> float:
+    """eta of DATCOM figure 4.2.1.2-35a at the body's fineness ratio."""
+    fineness = shape.length_ft / (2.0 * float(np.max(shape.radius_ft)))
+    return float(np.interp(fineness, DATCOM_FINENESS, DATCOM_ETA))
+
+
+def datcom_crossflow(shape):
+    """eta Cdc(crossflow Mach number) of DATCOM section 4.2.1.2, for StoreLoads(crossflow_cd=...)."""
+    eta = datcom_eta(shape)
+    return lambda crossflow_mach: eta * np.interp(crossflow_mach, DATCOM_CROSSFLOW_MACH, DATCOM_CDC)
+
+
+def crossflow_rows(est: Estimate, machs=MACHS, alphas_deg=CROSSFLOW_ALPHAS_DEG) -> list[dict]:
+    """Rows {mach, alpha_deg, CN_table, CLM_table, CN estimate, CLM estimate, CN DATCOM, CLM DATCOM}."""
+    datcom = StoreLoads(est.shape, axial=est.axial, fin_stall=True, crossflow_cd=datcom_crossflow(est.shape))
+    rows = []
+    for m in machs:
+        for a in alphas_deg:
+            t = table.coefficients(m, a, 0.0)
+            row = {"mach": m, "alpha_deg": a, "CN_table": float(t["CN"]), "CLM_table": float(t["CLM"])}
+            for v, ld in (("estimate", est.loads), ("DATCOM", datcom)):
+                c = ld.uniform(a, 0.0, m)
+                row.update({f"CN {v}": float(c["CN"]), f"CLM {v}": float(c["CLM"])})
+            rows.append(row)
+    return rows
+
+
 def _pct(value: float, ref: float) -> str:
     return f"{value:.3f} ({100.0 * (value / ref - 1.0):+.0f} %)"
 
@@ -122,6 +162,18 @@ def fin_markdown(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
+def crossflow_markdown(rows: list[dict]) -> str:
+    head = ("| Mach | alpha deg | CN table | CN, estimate | CN, DATCOM's crossflow | CLM table | CLM, estimate "
+            "| CLM, DATCOM's crossflow |")
+    lines = [head, "|" + "---|" * (head.count("|") - 1)]
+    for r in rows:
+        cn = " | ".join(_pct(r[f"CN {v}"], r["CN_table"]) for v in ("estimate", "DATCOM"))
+        clm = " | ".join(_pct(r[f"CLM {v}"], r["CLM_table"]) for v in ("estimate", "DATCOM"))
+        lines.append(f"| {r['mach']:g} | {r['alpha_deg']:g} | {r['CN_table']:.3f} | {cn} | {r['CLM_table']:.3f} | {clm} |")
+    return "\n".join(lines)
+
+
 if __name__ == "__main__":
     estimate = Estimate(eglin_spec(MACHS))
-    sys.stdout.write(axial_markdown(axial_rows(estimate)) + "\n\n" + fin_markdown(fin_rows(estimate)) + "\n")
+    sys.stdout.write(axial_markdown(axial_rows(estimate)) + "\n\n" + fin_markdown(fin_rows(estimate)) + "\n\n"
+                     + crossflow_markdown(crossflow_rows(estimate)) + "\n")

@@ -116,3 +116,19 @@ def test_the_alternatives_tables_of_the_page_are_the_commands():
     hint = "run python -m storesep.stores.estimate_alternatives, paste its tables"
     assert alt.axial_markdown(alt.axial_rows(EST)) in doc, hint
     assert alt.fin_markdown(FINS) in doc, hint
+    assert alt.crossflow_markdown(alt.crossflow_rows(EST)) in doc, hint
+
+
+def test_datcom_crossflow_moves_high_alpha_not_the_goals_points():
+    """DATCOM's eta and Cdc(crossflow Mach number) for the body's crossflow: CN at 5-20 deg within
+    1.5 % of the estimate's (M0.85 20 deg still over 20 %), M0.95 45 deg within 5 % of the table,
+    but M0.85 45 deg over 10 % and both 75 deg points over 35 % above it."""
+    rows = {(r["mach"], r["alpha_deg"]): r for r in alt.crossflow_rows(EST)}
+    for (m, a), r in rows.items():
+        if a <= 20:
+            assert r["CN DATCOM"] == pytest.approx(r["CN estimate"], rel=0.015)
+    assert rows[(0.85, 20.0)]["CN DATCOM"] > 1.2 * rows[(0.85, 20.0)]["CN_table"]
+    assert rows[(0.95, 45.0)]["CN DATCOM"] == pytest.approx(rows[(0.95, 45.0)]["CN_table"], rel=0.05)
+    assert rows[(0.85, 45.0)]["CN DATCOM"] > 1.10 * rows[(0.85, 45.0)]["CN_table"]
+    for m in MACHS:
+        assert rows[(m, 75.0)]["CN DATCOM"] > 1.35 * rows[(m, 75.0)]["CN_table"]
