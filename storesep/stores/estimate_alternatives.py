@@ -1,10 +1,10 @@
-"""Published alternatives to two parts of the geometry-only estimate, measured on the Eglin store
+"""Published alternatives to three parts of the geometry-only estimate, measured on the Eglin store
 against its third-party table and not adopted (docs/store_estimate.md, "Alternatives measured"):
 
 - **the base pressure** (CA at alpha 0): the estimate's is Hoerner's for a body with a turbulent
   boundary layer (storesep.stores.estimate), Mach-independent. The alternative with a Mach number
   in it is the tactical-missile coast correlation C_D,base = 0.12 + 0.13 M^2 below M1, 0.25 / M
-  above, on the base area (Fleeman, Tactical Missile Design, AIAA 2001, p. 23, as given by
+  above, on the base area (Fleeman, Tactical Missile Design, 2nd ed., AIAA 2006, as given by
   Niskanen, OpenRocket technical documentation, 2013, section "Base drag"), alone and with the
   boattail's pressure drag of the same documentation (section "Boattail pressure drag": the base
   drag times (3 - gamma) / 2 on the base area for a boattail of length-to-height ratio
