@@ -83,10 +83,10 @@ def timing_releases(fork_per_release: bool) -> list:
     reusing = forking.stream_reusing
 
     @functools.wraps(reusing)
-    def timed(func, jobs, workers, between, lost=None):
+    def timed(func, jobs, workers, between, lost=None, **kw):
         times.append(("fork", time.perf_counter()))
         gen = forking.stream(func, jobs, workers, lost=lost) if fork_per_release else reusing(
-            func, jobs, workers, between, lost=lost)
+            func, jobs, workers, between, lost=lost, **kw)
         for result in gen:
             times.append(("reap", time.perf_counter()))
             yield result
