@@ -118,3 +118,97 @@ cpdef double cut_time(double t0_s, double travel_ft, double rate_fps, double acc
                       double low_ft, double t_a, double t_b)
 
 cpdef bint is_nan(double v)
+
+@cython.locals(m0=double, m1=double, m2=double, m3=double, m4=double, m5=double, m6=double, m7=double, m8=double,
+               n=double, angle=double, k0=double, k1=double, k2=double, sa=double, ca=double, kx0=double, kx1=double,
+               kx2=double, kx3=double, kx4=double, kx5=double, kx6=double, kx7=double, kx8=double, r0=double,
+               r1=double, r2=double, r3=double, r4=double, r5=double, r6=double, r7=double, r8=double)
+cpdef void predicted_into(Mat3 m, double w0, double w1, double w2, double tau_s, Mat3 out)
+
+@cython.locals(m=Mat3)
+cpdef Mat3 mat3_of(m9)
+
+@cython.locals(out=Mat3)
+cpdef tuple predicted_c_to_b9(c_to_b9, w_rel_b, double tau_s)
+
+# -- the ejector stroke
+
+cdef Py_ssize_t _STROKE, _FREE
+
+cdef class Sampler:
+    cdef public bint ab2, started
+    cdef public list samples_lbf, off
+
+cdef class Ejection:
+    cdef public Py_ssize_t n_feet, profile_kind
+    cdef public double stroke_ft, d0, d1, d2, t_s
+    cdef public bint by_foot
+    cdef public list arms_b_ft, rated_lbf, low_ft, profile_x, profile_lbf, gauss_x, gauss_w
+    cdef public list travel_ft, rate_fps, accel_fps2, cut_time_s, cut_order
+
+cdef class Recoil:
+    cdef public Sampler sampler
+    cdef public list feet_in, mean_in
+    cdef public object set_magnitude, set_x_in, set_y_in, set_z_in
+
+cdef class Stroke:
+    cdef public Ejection ejection
+    cdef public double dt_s
+    cdef public Sampler sampler
+    cdef public list setters, force_getters, avg_lbf, last, applied
+    cdef public Recoil recoil
+    cdef public tuple ejector_lbf
+    cdef public Py_ssize_t forces_until_k
+
+cdef class StrokeRunEnd:
+    cdef public Py_ssize_t k, phase
+    cdef public object separation_time_s
+    cdef public double alpha_prev_deg
+    cdef public bint over
+
+@cython.locals(out=list, off=list, i=Py_ssize_t, a=double, let_go=bint, x=double)
+cpdef void sample(Sampler sm, list avg_lbf, list last)
+
+@cython.locals(i=Py_ssize_t)
+cpdef void ejection_begin(Ejection e, double accel0_fps2)
+
+@cython.locals(s_cg=double, sd_cg=double, s=double, sd=double, later=bint, i=Py_ssize_t)
+cpdef void travel(Ejection e, double t_s, Relative o)
+
+@cython.locals(n=Py_ssize_t, lo=Py_ssize_t, hi=Py_ssize_t, mid=Py_ssize_t, slope=double, v=double)
+cdef double _interp(double x, list xp, list fp, Py_ssize_t at) except? -1.0
+
+@cython.locals(half=double, mid=double, total=double, t=double, x=double, gx=list, gw=list, at=Py_ssize_t,
+               j=Py_ssize_t)
+cpdef double impulse(Ejection e, Py_ssize_t i, double t_a, double t_b)
+
+@cython.locals(i=Py_ssize_t, t_end=double)
+cpdef void interval_forces(Ejection e, double t_a, double t_b, list avg_lbf, list last)
+
+@cython.locals(f=list, feet=list, total=double, x=double, y=double, z=double, i=Py_ssize_t)
+cpdef void recoil_write(Recoil rc, list avg_lbf, list last)
+
+@cython.locals(f=list, setters=list, i=Py_ssize_t)
+cpdef void write_forces(Stroke st, double b0, double b1, double b2)
+
+@cython.locals(e=Ejection)
+cpdef void stroke_begin(Stroke st, double accel0_fps2)
+
+cpdef void recoil_begin(Stroke st, Recoil rc)
+
+@cython.locals(sm=Sampler, i=Py_ssize_t)
+cpdef bint finished(Stroke st)
+
+@cython.locals(e=Ejection, dt=double, m=Mat3)
+cpdef bint push(Stroke st, double t_s, Relative o)
+
+@cython.locals(over=bint)
+cpdef bint stroke_step(Stroke st, Py_ssize_t k, double t_s, Relative o)
+
+@cython.locals(g=list, fx=double, fy=double, fz=double, ay=double, az=double, s=Mat3, a=Mat3)
+cpdef void record_applied(Stroke st, double t_s, Relative o)
+
+@cython.locals(o=Relative, n=Py_ssize_t, dt=double, t=double, row=Py_ssize_t, at=Py_ssize_t, before_ft=double,
+               over=bint)
+cpdef StrokeRunEnd stroke_run(Lockstep lk, LookState s, Stroke st, Py_ssize_t k, double alpha_prev_deg,
+                              object separation_time_s, Py_ssize_t phase)

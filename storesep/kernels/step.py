@@ -1,5 +1,5 @@
 """The coupler's fast path, written once: the coupled free-flight step, the relative kinematics,
-the clearance monitor's look rule and the ejector stroke's plain-float pieces. The CTS replay
+the clearance monitor's look rule and the ejector stroke's steps. The CTS replay
 (storesep/replay/cts.py) flies the same step against a virtual carrier.
 
 This file is plain Python and runs as it is. Where a C compiler is found, ``pip install`` also
@@ -11,7 +11,10 @@ every sum is written out in a fixed order, no numpy call decides one.
 
 Contracts are named: ``Lockstep`` (what a coupled step reads, writes and runs), ``Relative``
 (the store's state relative to the aircraft), ``LookState`` (the clearance monitor's bounds, the
-monitor's own object, handed to ``free_run`` and ``next_look``) and ``FreeRunEnd``.
+monitor's own object, handed to ``free_run`` and ``next_look``) and ``FreeRunEnd``; for the
+stroke ``Ejection`` (the ejector set and each foot's travel and cut time), ``Sampler`` (the
+force samples for a rate integrator), ``Recoil`` (the reaction on the carrier), ``Stroke`` (the
+ejectors driven one step ahead, and the stroke's record) and ``StrokeRunEnd``.
 
 A read is the 32 floats of ``record.READ`` (both bodies' raw states, aircraft first, then the
 aircraft's alpha, Nz and Mach and the store's grid flag); matrices are row-major (m0 .. m8).
@@ -30,7 +33,7 @@ if cython.compiled:  # C's libm, which Python's math module calls too: the same 
 else:
     from math import copysign, cos, isnan, sin, sqrt
 
-from storesep.kernels.record import BODY, GRID, READ, RECORD
+from storesep.kernels.record import BODY, GRID, PHASES, READ, RECORD
 
 # record.READ's offsets (one source: record.py).
 _AC = READ.ac.start
@@ -562,29 +565,86 @@ def foot_travel(d, c_to_b9, w_rel_b, arm_b, s_cg, sd_cg):
     return s_cg + (d[0] * u0 + d[1] * u1 + d[2] * u2), sd_cg + (d[0] * y0 + d[1] * y1 + d[2] * y2)
 
 
-def predicted_c_to_b9(c_to_b9, w_rel_b, tau_s):
-    """The carrier-to-store matrix (row-major, 9 floats) after tau (s) at constant relative rate
-    w_rel_b (store axes, rad/s), by Rodrigues' formula."""
-    m = tuple(c_to_b9)
-    w0 = w_rel_b[0]
-    w1 = w_rel_b[1]
-    w2 = w_rel_b[2]
+def predicted_into(m, w0, w1, w2, tau_s, out):
+    """The carrier-to-store matrix ``m`` (a Mat3) after tau (s) at constant relative rate (w0,
+    w1, w2) (store axes, rad/s), by Rodrigues' formula, into ``out`` (a Mat3)."""
+    m0 = m.m0
+    m1 = m.m1
+    m2 = m.m2
+    m3 = m.m3
+    m4 = m.m4
+    m5 = m.m5
+    m6 = m.m6
+    m7 = m.m7
+    m8 = m.m8
     n = sqrt(w0 * w0 + w1 * w1 + w2 * w2)
     angle = n * tau_s
     if abs(angle) < 1e-12:  # either way in time: the cut-off pose is predicted backwards
-        return m
+        out.m0 = m0
+        out.m1 = m1
+        out.m2 = m2
+        out.m3 = m3
+        out.m4 = m4
+        out.m5 = m5
+        out.m6 = m6
+        out.m7 = m7
+        out.m8 = m8
+        return
     k0 = w0 / n
     k1 = w1 / n
     k2 = w2 / n
     sa = sin(angle)
     ca = 1.0 - cos(angle)
-    # (I - sin K) + (1 - cos) K K with K = skew(k).
-    kx = (0.0, -k2, k1, k2, 0.0, -k0, -k1, k0, 0.0)
-    rot = tuple(((1.0 if i == j else 0.0) - sa * kx[3 * i + j])
-                + ca * (kx[3 * i] * kx[j] + kx[3 * i + 1] * kx[3 + j] + kx[3 * i + 2] * kx[6 + j])
-                for i in range(3) for j in range(3))
-    return tuple(rot[3 * i] * m[j] + rot[3 * i + 1] * m[3 + j] + rot[3 * i + 2] * m[6 + j]
-                 for i in range(3) for j in range(3))
+    # R = (I - sin K) + (1 - cos) K K with K = skew(k) (kx, row-major); then R m.
+    kx0 = 0.0
+    kx1 = -k2
+    kx2 = k1
+    kx3 = k2
+    kx4 = 0.0
+    kx5 = -k0
+    kx6 = -k1
+    kx7 = k0
+    kx8 = 0.0
+    r0 = (1.0 - sa * kx0) + ca * (kx0 * kx0 + kx1 * kx3 + kx2 * kx6)
+    r1 = (0.0 - sa * kx1) + ca * (kx0 * kx1 + kx1 * kx4 + kx2 * kx7)
+    r2 = (0.0 - sa * kx2) + ca * (kx0 * kx2 + kx1 * kx5 + kx2 * kx8)
+    r3 = (0.0 - sa * kx3) + ca * (kx3 * kx0 + kx4 * kx3 + kx5 * kx6)
+    r4 = (1.0 - sa * kx4) + ca * (kx3 * kx1 + kx4 * kx4 + kx5 * kx7)
+    r5 = (0.0 - sa * kx5) + ca * (kx3 * kx2 + kx4 * kx5 + kx5 * kx8)
+    r6 = (0.0 - sa * kx6) + ca * (kx6 * kx0 + kx7 * kx3 + kx8 * kx6)
+    r7 = (0.0 - sa * kx7) + ca * (kx6 * kx1 + kx7 * kx4 + kx8 * kx7)
+    r8 = (1.0 - sa * kx8) + ca * (kx6 * kx2 + kx7 * kx5 + kx8 * kx8)
+    out.m0 = r0 * m0 + r1 * m3 + r2 * m6
+    out.m1 = r0 * m1 + r1 * m4 + r2 * m7
+    out.m2 = r0 * m2 + r1 * m5 + r2 * m8
+    out.m3 = r3 * m0 + r4 * m3 + r5 * m6
+    out.m4 = r3 * m1 + r4 * m4 + r5 * m7
+    out.m5 = r3 * m2 + r4 * m5 + r5 * m8
+    out.m6 = r6 * m0 + r7 * m3 + r8 * m6
+    out.m7 = r6 * m1 + r7 * m4 + r8 * m7
+    out.m8 = r6 * m2 + r7 * m5 + r8 * m8
+
+
+def mat3_of(m9):
+    """A Mat3 of a row-major 9-sequence."""
+    m = Mat3()
+    m.m0 = m9[0]
+    m.m1 = m9[1]
+    m.m2 = m9[2]
+    m.m3 = m9[3]
+    m.m4 = m9[4]
+    m.m5 = m9[5]
+    m.m6 = m9[6]
+    m.m7 = m9[7]
+    m.m8 = m9[8]
+    return m
+
+
+def predicted_c_to_b9(c_to_b9, w_rel_b, tau_s):
+    """``predicted_into`` of a row-major 9-sequence, as a 9-tuple."""
+    out = Mat3()
+    predicted_into(mat3_of(c_to_b9), w_rel_b[0], w_rel_b[1], w_rel_b[2], tau_s, out)
+    return out.tuple9()
 
 
 def rack_direction_b(c_to_b9, w_rel_b, tau_s, d):
@@ -648,3 +708,397 @@ def cut_time(t0_s, travel_ft, rate_fps, accel_fps2, stroke_ft, low_ft, t_a, t_b)
 def is_nan(v):
     """Whether v is NaN (``cut_time``'s "no cut")."""
     return isnan(v)
+
+
+# -- the ejector stroke ----------------------------------------------------------------------
+
+_STROKE = PHASES["stroke"]
+_FREE = PHASES["free"]
+PROFILE_KINDS = {None: 0, "time": 1, "travel": 2}  # Ejection.profile_kind: none, against time, against travel
+
+
+class Sampler:
+    """storesep.release.ejector.NodeSampler's rule for n feet: the force samples JSBSim's rate
+    integrator needs for the interval averages asked (ab2: Adams-Bashforth 2, else rectangular
+    Euler). samples_lbf: the last samples (lbf); off: the feet whose last sample is written;
+    started: a sample has been written (the integrator's first step is rectangular Euler)."""
+
+    def __init__(self, ab2, n_feet):
+        self.ab2 = bool(ab2)
+        self.started = False
+        self.samples_lbf = [0.0] * n_feet
+        self.off = [False] * n_feet
+
+
+def sample(sm, avg_lbf, last):
+    """The samples (``sm.samples_lbf``, in place) for the interval averages avg_lbf (lbf, a list
+    a foot); last[i]: foot i lets go within the interval (no force after it)."""
+    out = sm.samples_lbf
+    off = sm.off
+    for i in range(len(out)):
+        a = avg_lbf[i]
+        let_go = last[i]
+        if not sm.ab2:
+            x = a
+        elif not sm.started:
+            x = 2.0 * a if let_go else a
+        elif let_go:
+            x = a + 0.5 * out[i]
+        else:
+            x = (a + 0.5 * out[i]) / 1.5
+        out[i] = 0.0 if off[i] else x
+        off[i] = off[i] or let_go
+    sm.started = True
+
+
+class Ejection:
+    """One ejector set's stroke (built by storesep.release.ejector.Ejectors): the rack axis
+    (d0, d1, d2; carrier axes, unit), the stroke (ft), and per foot its arm from the store CG
+    (``arms_b_ft``, 3 a foot, store axes, ft), its force (``rated_lbf``, lbf) and the travel
+    below which its stroke is over (``low_ft``, ft; -inf for a foot that pushes); by_foot: the
+    cut-off by each foot's own travel, else by the CG's. A force profile (profile_kind 1: against
+    time since release, s; 2: against travel, ft; 0: none, the rated forces) is linear between
+    the abscissae ``profile_x`` and zero beyond the last (``profile_lbf``: each foot's forces
+    there, foot after foot), integrated by the Gauss-Legendre rule ``gauss_x``, ``gauss_w``.
+
+    The state: the last travel (t_s; per foot travel_ft, rate_fps, accel_fps2) and each foot's
+    cut time (``cut_time_s``, s since release; NaN until it lets go; ``cut_order``: the feet in
+    the order they let go)."""
+
+    def __init__(self, stroke_ft, rack_axis_c, arms_b_ft, rated_lbf, low_ft, by_foot, profile_kind=0, profile_x=(),
+                 profile_lbf=(), gauss_x=(), gauss_w=()):
+        n = len(rated_lbf)
+        if len(arms_b_ft) != 3 * n or len(low_ft) != n or len(profile_lbf) != n * len(profile_x):
+            raise ValueError(f"Ejection: 3 arm values, a low travel and a profile column a foot, for {n} feet")
+        self.n_feet = n
+        self.stroke_ft = float(stroke_ft)
+        self.d0 = float(rack_axis_c[0])
+        self.d1 = float(rack_axis_c[1])
+        self.d2 = float(rack_axis_c[2])
+        self.arms_b_ft = [float(v) for v in arms_b_ft]
+        self.rated_lbf = [float(v) for v in rated_lbf]
+        self.low_ft = [float(v) for v in low_ft]
+        self.by_foot = bool(by_foot)
+        self.profile_kind = profile_kind
+        self.profile_x = [float(v) for v in profile_x]
+        self.profile_lbf = [float(v) for v in profile_lbf]
+        self.gauss_x = [float(v) for v in gauss_x]
+        self.gauss_w = [float(v) for v in gauss_w]
+        self.t_s = 0.0
+        self.travel_ft = [0.0] * n
+        self.rate_fps = [0.0] * n
+        self.accel_fps2 = [0.0] * n
+        self.cut_time_s = [float("nan")] * n
+        self.cut_order = []
+
+
+def ejection_begin(e, accel0_fps2):
+    """The state at release (t = 0): no travel, no rate, and the acceleration estimated before
+    any step has been flown (ft/s^2)."""
+    e.t_s = 0.0
+    for i in range(e.n_feet):
+        e.travel_ft[i] = 0.0
+        e.rate_fps[i] = 0.0
+        e.accel_fps2[i] = accel0_fps2
+
+
+def travel(e, t_s, o):
+    """The travel of each foot (or of the CG) along the rack axis at t_s from the relative state
+    ``o`` (a Relative: r_rel, v_rel in carrier axes, a_to_s the carrier-to-store matrix, w_rel):
+    the new state. Acceleration: the rate's change since the last state (that state's at a
+    repeated time)."""
+    s_cg = e.d0 * o.r0 + e.d1 * o.r1 + e.d2 * o.r2
+    sd_cg = e.d0 * o.v0 + e.d1 * o.v1 + e.d2 * o.v2
+    later = t_s > e.t_s
+    for i in range(e.n_feet):
+        s = s_cg
+        sd = sd_cg
+        if e.by_foot:
+            s, sd = foot_travel((e.d0, e.d1, e.d2), o.a_to_s.tuple9(), (o.w0, o.w1, o.w2),
+                                (e.arms_b_ft[3 * i], e.arms_b_ft[3 * i + 1], e.arms_b_ft[3 * i + 2]), s_cg, sd_cg)
+        if later:
+            e.accel_fps2[i] = (sd - e.rate_fps[i]) / (t_s - e.t_s)
+        e.travel_ft[i] = s
+        e.rate_fps[i] = sd
+    e.t_s = t_s
+
+
+def _interp(x, xp, fp, at):
+    """numpy.interp(x, xp, fp[at:at + len(xp)], right=0.0), operation for operation."""
+    n = len(xp)
+    if isnan(x):
+        return x
+    if x < xp[0]:
+        return fp[at]
+    if x > xp[n - 1]:
+        return 0.0
+    if x == xp[n - 1]:
+        return fp[at + n - 1]
+    lo = 0
+    hi = n - 1
+    while hi - lo > 1:  # xp[lo] <= x < xp[hi]
+        mid = (lo + hi) // 2
+        if x < xp[mid]:
+            hi = mid
+        else:
+            lo = mid
+    if xp[lo] == x:
+        return fp[at + lo]
+    slope = (fp[at + lo + 1] - fp[at + lo]) / (xp[lo + 1] - xp[lo])
+    v = slope * (x - xp[lo]) + fp[at + lo]
+    if isnan(v):  # numpy's fallbacks: from the other end, then the flat segment
+        v = slope * (x - xp[lo + 1]) + fp[at + lo + 1]
+        if isnan(v) and fp[at + lo] == fp[at + lo + 1]:
+            v = fp[at + lo]
+    return v
+
+
+def impulse(e, i, t_a, t_b):
+    """Foot i's impulse over [t_a, t_b] (lbf s): its rated force's, or its profile's by the
+    Gauss-Legendre rule (travel predicted from the state)."""
+    if e.profile_kind == 0:
+        return e.rated_lbf[i] * (t_b - t_a)
+    half = 0.5 * (t_b - t_a)
+    mid = 0.5 * (t_a + t_b)
+    gx = e.gauss_x
+    gw = e.gauss_w
+    at = i * len(e.profile_x)
+    total = 0.0
+    for j in range(len(gx)):
+        t = half * gx[j] + mid
+        x = t if e.profile_kind == 1 else travel_at(e.t_s, e.travel_ft[i], e.rate_fps[i], e.accel_fps2[i], t)
+        total += gw[j] * _interp(x, e.profile_x, e.profile_lbf, at)
+    return half * total
+
+
+def interval_forces(e, t_a, t_b, avg_lbf, last):
+    """Each foot's average force over [t_a, t_b] (avg_lbf, lbf, in place), exact in impulse up to
+    its cut-off, and whether it lets go within the interval (last, in place): the first instant
+    at which the predicted travel has left [low_ft, stroke_ft) (``cut_time``) is its cut time."""
+    for i in range(e.n_feet):
+        avg_lbf[i] = 0.0
+        last[i] = False
+        if not isnan(e.cut_time_s[i]) or t_b <= t_a:
+            continue
+        t_end = cut_time(e.t_s, e.travel_ft[i], e.rate_fps[i], e.accel_fps2[i], e.stroke_ft, e.low_ft[i], t_a, t_b)
+        if isnan(t_end):
+            t_end = t_b
+        else:
+            e.cut_time_s[i] = t_end
+            e.cut_order.append(i)
+            last[i] = True
+        if t_end <= t_a:
+            continue
+        avg_lbf[i] = impulse(e, i, t_a, t_end) / (t_b - t_a)
+
+
+class Recoil:
+    """The ejectors' reaction on the carrier (the aircraft): one external force at the
+    force-weighted centre of the feet's carriage positions (``feet_in``, 3 a foot, structural
+    frame, in; ``mean_in``: their mean, where no force pushes), with its own ``sampler`` (the
+    aircraft's rate integrator). Setters: its magnitude (lbf) and location (x, y, z, in)."""
+
+    def __init__(self, sampler, feet_in, mean_in, setters):
+        if len(feet_in) != 3 * len(sampler.samples_lbf) or len(mean_in) != 3 or len(setters) != 4:
+            raise ValueError("Recoil: 3 values a foot, a mean of 3 and 4 setters")
+        self.sampler = sampler
+        self.feet_in = [float(v) for v in feet_in]
+        self.mean_in = [float(v) for v in mean_in]
+        self.set_magnitude = setters[0]
+        self.set_x_in = setters[1]
+        self.set_y_in = setters[2]
+        self.set_z_in = setters[3]
+
+
+def recoil_write(rc, avg_lbf, last):
+    """The reaction's samples for the interval averages (lbf) and its magnitude and location."""
+    sample(rc.sampler, avg_lbf, last)
+    f = rc.sampler.samples_lbf
+    feet = rc.feet_in
+    total = 0.0
+    for i in range(len(f)):
+        total += f[i]
+    if total != 0.0:  # foot by foot, in order
+        x = 0.0
+        y = 0.0
+        z = 0.0
+        for i in range(len(f)):
+            x += f[i] * feet[3 * i]
+            y += f[i] * feet[3 * i + 1]
+            z += f[i] * feet[3 * i + 2]
+        x = x / total
+        y = y / total
+        z = z / total
+    else:
+        x = rc.mean_in[0]
+        y = rc.mean_in[1]
+        z = rc.mean_in[2]
+    rc.set_magnitude(total)
+    rc.set_x_in(x)
+    rc.set_y_in(y)
+    rc.set_z_in(z)
+
+
+class Stroke:
+    """The ejectors driven one step ahead (storesep.release.ejector.EjectorDriver builds it):
+    each step, the force of the interval after the next one, as samples for the store's rate
+    integrator (``sampler``), along the rack axis predicted to the interval's middle, and the
+    reaction on the carrier (``recoil``, or None).
+
+    ejection: the ejector set's stroke; dt_s: the step (s); setters: each foot's force magnitude
+    (lbf) and direction (x, y, z, store axes), 4 a foot; force_getters: what JSBSim applied
+    (the store's external force x, y, z and the aircraft's y, z, body axes, lbf), read for
+    ``applied`` (none where nothing is recorded); avg_lbf, last: the last interval's averages
+    and let-goes. The stroke's record: ejector_lbf, the forces applied over the step being flown
+    (its record row's); forces_until_k, the step before which the applied forces are recorded;
+    applied, one (t_s, store force ECEF, aircraft force ECEF) a step so recorded (lbf)."""
+
+    def __init__(self, ejection, dt_s, sampler, setters, force_getters):
+        n = ejection.n_feet
+        if len(sampler.samples_lbf) != n or len(setters) != 4 * n or len(force_getters) not in (0, 5):
+            raise ValueError(f"Stroke: a sampler for {n} feet, 4 setters a foot and 5 force getters (or none)")
+        self.ejection = ejection
+        self.dt_s = float(dt_s)
+        self.sampler = sampler
+        self.setters = list(setters)
+        self.force_getters = list(force_getters)
+        self.recoil = None
+        self.avg_lbf = [0.0] * n
+        self.last = [False] * n
+        self.ejector_lbf = (0.0,) * n
+        self.forces_until_k = 1
+        self.applied = []
+
+
+def write_forces(st, b0, b1, b2):
+    """The samples into the store's model: each foot's magnitude and the direction (store axes)."""
+    f = st.sampler.samples_lbf
+    setters = st.setters
+    for i in range(len(f)):
+        setters[4 * i](f[i])
+        setters[4 * i + 1](b0)
+        setters[4 * i + 2](b1)
+        setters[4 * i + 3](b2)
+
+
+def stroke_begin(st, accel0_fps2):
+    """The release instant: the first interval's force ([0, dt]) written along the rack axis
+    (before the store's run_ic); the first step's record gets its averages."""
+    e = st.ejection
+    ejection_begin(e, accel0_fps2)
+    interval_forces(e, 0.0, st.dt_s, st.avg_lbf, st.last)
+    sample(st.sampler, st.avg_lbf, st.last)
+    write_forces(st, e.d0, e.d1, e.d2)
+    st.ejector_lbf = tuple(st.avg_lbf)
+
+
+def recoil_begin(st, rc):
+    """The reaction on the carrier from now on, the first interval's written."""
+    st.recoil = rc
+    recoil_write(rc, st.avg_lbf, st.last)
+
+
+def finished(st):
+    """Every foot has let go and the zero force after its last sample is written."""
+    sm = st.sampler
+    for i in range(len(sm.off)):
+        if not sm.off[i] or sm.samples_lbf[i] != 0.0:
+            return False
+    return True
+
+
+def push(st, t_s, o):
+    """At t_s (``o``: the store's relative state now, a Relative): the force of [t + dt, t + 2 dt]
+    written, and the reaction's. Returns whether the stroke is now over (``finished``)."""
+    e = st.ejection
+    dt = st.dt_s
+    travel(e, t_s, o)
+    interval_forces(e, t_s + dt, t_s + 2.0 * dt, st.avg_lbf, st.last)
+    sample(st.sampler, st.avg_lbf, st.last)
+    m = Mat3()
+    predicted_into(o.a_to_s, o.w0, o.w1, o.w2, 1.5 * dt, m)
+    write_forces(st, m.m0 * e.d0 + m.m1 * e.d1 + m.m2 * e.d2, m.m3 * e.d0 + m.m4 * e.d1 + m.m5 * e.d2,
+                 m.m6 * e.d0 + m.m7 * e.d1 + m.m8 * e.d2)
+    if st.recoil is not None:
+        recoil_write(st.recoil, st.avg_lbf, st.last)
+    return finished(st)
+
+
+def stroke_step(st, k, t_s, o):
+    """Step k's push (``push``) in the release: its samples become the forces the next step
+    records, and the applied forces are recorded until three steps after it (the forces written
+    now reach the reads a step later, and the sum over the samples, AB2, must include the zero
+    samples after the last). Returns whether the stroke is now over."""
+    st.forces_until_k = k + 4
+    over = push(st, t_s, o)
+    st.ejector_lbf = tuple(st.sampler.samples_lbf)
+    return over
+
+
+def record_applied(st, t_s, o):
+    """What JSBSim applied this step, in ECEF (``o``: this step's relative state, its ECEF-to-body
+    matrices), appended to ``applied``: for the impulse balance of the two bodies."""
+    g = st.force_getters
+    fx = g[0]()
+    fy = g[1]()
+    fz = g[2]()
+    ay = g[3]()
+    az = g[4]()
+    s = o.ec_to_s
+    a = o.ec_to_a
+    st.applied.append((t_s, (s.m0 * fx + s.m3 * fy + s.m6 * fz, s.m1 * fx + s.m4 * fy + s.m7 * fz,
+                             s.m2 * fx + s.m5 * fy + s.m8 * fz),
+                       (a.m0 * 0.0 + a.m3 * ay + a.m6 * az, a.m1 * 0.0 + a.m4 * ay + a.m7 * az,
+                        a.m2 * 0.0 + a.m5 * ay + a.m8 * az)))
+
+
+class StrokeRunEnd:
+    """Where ``stroke_run`` stopped: the first step k it did not fly, the separation time (s;
+    None if the store has not separated), the aircraft's alpha at the last step flown (deg), the
+    phase (record.PHASES) and whether the last step flown ended the stroke (``over``)."""
+
+    def __init__(self, k, separation_time_s, alpha_prev_deg, phase, over):
+        self.k = k
+        self.separation_time_s = separation_time_s
+        self.alpha_prev_deg = alpha_prev_deg
+        self.phase = phase
+        self.over = over
+
+
+def stroke_run(lk, s, st, k, alpha_prev_deg, separation_time_s, phase):
+    """The coupled steps of the stroke, and those after it while the applied forces are recorded
+    (``st.forces_until_k``), from step k while k < n_steps: as ``free_run``'s, with the applied
+    forces recorded (``record_applied``) and, in the stroke, the ejectors' push (``stroke_step``).
+    Stops before the first step whose look needs an exact (FCL) query (that step is the
+    caller's, with the monitor as it was before it), after the step that ended the stroke (the
+    own pylon counts from its cut-off: the caller's), or at n_steps."""
+    o = Relative()
+    n = lk.n_steps
+    dt = lk.dt_s
+    sep = separation_time_s
+    over = False
+    while k < n and (phase == _STROKE or k < st.forces_until_k):
+        t = k * dt
+        row = _next_row(lk)
+        at = row + _RD
+        _read_at(lk, at)
+        _relative_at(lk._rec, at, lk.c0, lk.c1, lk.c2, o)
+        before_ft = s.unchecked_ft
+        if moved(s, o.v_mag_fps, o.w_mag_rad_s, dt):
+            if not look_begin(s, o.d0, o.d1, o.d2, None):
+                s.unchecked_ft = before_ft  # the caller's step moves the monitor itself
+                break
+        _record_row(lk, row, t, phase, st.ejector_lbf)
+        if sep is None and separated(lk, o):
+            sep = t
+        if k < st.forces_until_k:
+            record_applied(st, t, o)
+        if phase == _STROKE:
+            over = stroke_step(st, k, t, o)
+            if over:
+                phase = _FREE
+        alpha_prev_deg = _advance(lk, k, lk._rec[at + _ALPHA], lk._rec[at + _MACH], o, alpha_prev_deg)
+        k += 1
+        if over:
+            break
+    return StrokeRunEnd(k, sep, alpha_prev_deg, phase, over)

@@ -212,27 +212,3 @@ def set_carried_store(props: Props, weight_lbf: float, location_in) -> None:
     props["inertia/pointmass-weight-lbs[0]"] = weight_lbf
     for axis, v in zip("XYZ", location_in):
         props[f"inertia/pointmass-location-{axis}-inches[0]"] = v
-
-
-class Reaction:
-    """The ejectors' reaction on the aircraft: one external force (aircraft body axes) at the
-    force-weighted centre of the feet's carriage positions on the rack (the feet push along one
-    axis, so this resultant has the feet's moment exactly)."""
-
-    def __init__(self, props, sampler, feet_in, direction_a):
-        self.p, self.sampler, self.feet_in = props, sampler, feet_in
-        self._feet_rows = np.asarray(feet_in, float).tolist()
-        self.p["external_reactions/store_ejector_reaction/x"] = direction_a[0]
-        self.p["external_reactions/store_ejector_reaction/y"] = direction_a[1]
-        self.p["external_reactions/store_ejector_reaction/z"] = direction_a[2]
-
-    def write(self, interval_avg, last):
-        f = self.sampler.samples(interval_avg, last).tolist()
-        total = sum(f)
-        if total != 0.0:  # in plain floats, foot by foot (numpy's f @ feet_in may sum in another order)
-            where = [sum(fi * row[j] for fi, row in zip(f, self._feet_rows)) / total for j in range(3)]
-        else:
-            where = self.feet_in.mean(axis=0)
-        self.p["external_reactions/store_ejector_reaction/magnitude"] = total
-        for axis, v in zip("xyz", where):
-            self.p[f"external_reactions/store_ejector_reaction/location-{axis}-in"] = v

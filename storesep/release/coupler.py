@@ -196,7 +196,7 @@ def run_release(scn: Scenario, history_every_s: float | None = 0.05, progress=No
                            store_mass_slug=store.mass.mass_slug, far_field_grid=int(flies_far_field(scn)))
     res = ReleaseResult(scn, t, *criteria.verdict(scn, flown), flown, hist, clearance.parts, clearance.store_boxes,
                         carried.carriage_a, ref_to_cg_b_ft, release_point=point)
-    res.info = {"loop_wall_s": loop_wall_s, "loop_steps": flight.k + 1, "stroke_forces": flight.stroke_forces}
+    res.info = {"loop_wall_s": loop_wall_s, "loop_steps": flight.k + 1, "stroke_forces": rig.driver.stroke.applied}
     if rig.launched:
         res.info["rail_launch"] = rig.launched.result
     if keep_fdms:

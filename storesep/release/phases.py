@@ -12,10 +12,11 @@ forces after it integrates, docs/DESIGN.md), so the grid position is written for
 predicted from the relative velocity.
 
 The step's parts are the fast path's (storesep/kernels/step.py: read, relative state, record,
-grid inputs and both FDM steps, the monitor's travel and look rule), and so are the free-flight
-steps where nothing but those is due (``free_run``, which returns at the first step whose look
-needs an exact FCL query). The loop below flies every other step (the stroke, those looks, the
-own pylon's cut-off) from the same parts. Compiled or run as Python, the kernel gives the same
+grid inputs and both FDM steps, the monitor's travel and look rule, the ejectors' push), and so
+are the steps themselves where no exact FCL query is due: the stroke's and the few after it
+whose applied forces are recorded (``stroke_run``) and free flight's (``free_run``), each of
+which returns at the first step whose look needs one. The loop below flies those steps and the
+own pylon's cut-off from the same parts. Compiled or run as Python, the kernel gives the same
 floats (tests/integration/test_release_kernel.py).
 
 A rail launch (``launch = "rail"``, docs/missiles.md) has no stroke: its rail and tip-off phases
@@ -26,7 +27,7 @@ release with the store placed where tip-off left it.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable, NamedTuple
 
 import numpy as np
@@ -40,7 +41,7 @@ from storesep.models.store import ejector_feet
 from storesep.kernels import step as kernel
 from storesep.release import ejector as ej
 from storesep.release.carrier import recoils
-from storesep.release.bodies import Aircraft, Body, Reaction, Store, carriage_state, set_carried_store
+from storesep.release.bodies import Aircraft, Body, Store, carriage_state, set_carried_store
 from storesep.kernels.record import GRID_PROPERTIES, PHASES, READ, RECORD
 from storesep.release.scenario import Scenario
 from storesep.stores import motor
@@ -129,8 +130,7 @@ class Rig:
     lockstep: kernel.Lockstep  # what each step reads, writes, runs and records
     pa: Props
     ps: Props
-    driver: ej.EjectorDriver
-    reaction: Reaction | None  # two-way coupling: the ejectors push the aircraft too
+    driver: ej.EjectorDriver  # the ejectors, their reaction on the aircraft (two-way coupling) and their record
     monitor: ClearanceMonitor
     pylon: int | None  # the own pylon's part index (None if the model has none)
     part_names: list[str]
@@ -143,13 +143,9 @@ class Flight:
     """What the loop carries from step to step."""
 
     alpha_prev_deg: float  # the aircraft's alpha at the previous step (the grid's aoa predictor)
-    ejector_lbf: tuple  # the ejector forces applied over this step (its record row's)
     k: int = 0  # this step; t = k dt
     phase: int = STROKE
     pylon_pending: bool = False  # the own pylon counts from the cut-off: measure it there
-    stroke_forces_until: int = 1  # record the applied forces at steps before this k
-    # (t, store external force ECEF, aircraft external y/z force ECEF), for the impulse balance
-    stroke_forces: list = field(default_factory=list)
     separation_time_s: float | None = None
     first_contact: Contact | None = None
     min_time_s: float | None = None  # time of the minimum miss distance
@@ -174,18 +170,14 @@ def release(scn: Scenario, ac: Aircraft, store: Store, carried: Carried, rack_ax
     forces = {"fwd": 0.0, "aft": 0.0} if rail else dict(scn.ejector_force_lbf)
     ejectors = ej.Ejectors(feet, ps["ejector/stroke-ft"], rack_axis_a, scn.cutoff, force_lbf=forces)
     # The aircraft falls with the store, so only the rated forces accelerate the travel at first.
-    driver = ej.EjectorDriver(ps, ejectors, ejectors.total_rated_force_lbf() / store.mass.mass_slug, scn.dt_s)
-    f0, last0 = driver.first
+    driver = ej.EjectorDriver(ps, ejectors, ejectors.total_rated_force_lbf() / store.mass.mass_slug, scn.dt_s, pa)
     place(store.fdm, ps, carried.r_ec_s, carried.ec_to_a, carried.v_ec_s, carried.w_s)
     if scn.ignition_delay_s is not None or rail:
         arm_motor(scn, ps)
-    reaction = None
     if recoils(scn):
         if not rail:  # the ejectors push the aircraft back; a rail's reaction is not modelled
             feet_in = [ac.carriage_in + body_ft_to_structural_in(f.r_cg_to_foot_b_ft) for f in feet]
-            reaction = Reaction(pa, ej.NodeSampler(pa["simulation/integrator/rate/translational"], len(feet)),
-                                np.array(feet_in), -rack_axis_a)
-            reaction.write(f0, last0)
+            driver.add_reaction(pa, np.array(feet_in), -rack_axis_a)
         place(ac.fdm, pa, carried.r_ec_a, carried.ec_to_a, carried.v_ec_a, carried.w_a)
     ec_to_l = np.array(ac.fdm.get_propagate().get_Tl2b()).T @ carried.ec_to_a
     launched = None
@@ -197,10 +189,11 @@ def release(scn: Scenario, ac: Aircraft, store: Store, carried: Carried, rack_ax
     lockstep = kernel.Lockstep(n_steps, scn.dt_s, carried.carriage_a.tolist(), scn.separation_distance_ft ** 2,
                                getters, tuple(ps.node(n).set_double_value for n in GRID_PROPERTIES),
                                (ac.fdm.run, store.fdm.run), progress)
-    rig = Rig(scn.dt_s, n_steps, lockstep, pa, ps, driver, reaction, monitor, pylon, part_names, progress, launched)
-    flight = Flight(getters[_ALPHA](), tuple(f0))
+    rig = Rig(scn.dt_s, n_steps, lockstep, pa, ps, driver, monitor, pylon, part_names, progress, launched)
+    flight = Flight(getters[_ALPHA]())
     if launched is not None:
-        flight.k, flight.phase, flight.stroke_forces_until = launched.k, FREE, 0
+        flight.k, flight.phase = launched.k, FREE
+        driver.stroke.forces_until_k = 0  # no stroke: no applied forces to record
     return rig, flight, ec_to_l
 
 
@@ -296,42 +289,47 @@ def _getters(pa: Props, ps: Props) -> list:
 
 
 def fly(rig: Rig, f: Flight) -> None:
-    """Phases 2 and 3: the stroke, then free flight, to the run time or the first contact."""
-    if not stroke(rig, f):
-        free_flight(rig, f)
-
-
-def stroke(rig: Rig, f: Flight) -> bool:
-    """The ejectors push until the last foot's zero force is written. True if the release ended
-    within it (run time or contact)."""
-    while f.phase == STROKE:
-        now = _observe(rig, f)
-        if now is None:
-            return True
-        _push(rig, f, now)
-        _advance(rig, f, now)
-    return False
-
-
-def free_flight(rig: Rig, f: Flight) -> None:
-    """The store flies free to the run time or the first contact. Steps at which nothing but
-    kinematics, recording, grid inputs and the looks the sphere bounds settle is due go to the
-    kernel's free_run (a monitor without a ``look_state`` looks at every step here)."""
+    """Phases 2 and 3: the stroke, then free flight, to the run time or the first contact. The
+    kernel flies the steps it can (``_kernel_steps``); the others are flown here from the same
+    parts: those whose look needs an exact (FCL) query, the own pylon's cut-off, the last step
+    (and every step for a monitor without a ``look_state``, which looks at each)."""
     look = getattr(rig.monitor, "look_state", None)
     while True:
-        if look is not None and not f.pylon_pending and f.k >= f.stroke_forces_until:
-            end = kernel.free_run(rig.lockstep, look, f.k, f.alpha_prev_deg, f.separation_time_s, FREE, f.ejector_lbf)
-            f.k, f.alpha_prev_deg, f.separation_time_s = end.k, end.alpha_prev_deg, end.separation_time_s
+        if look is not None:
+            _kernel_steps(rig, f, look)
         now = _observe(rig, f)
         if now is None:
             return
+        if f.phase == STROKE:
+            _push(rig, f, now)
         _advance(rig, f, now)
 
 
+def _kernel_steps(rig: Rig, f: Flight, look) -> None:
+    """The kernel's steps from f.k: the stroke's and those after it while the applied forces
+    are recorded (``stroke_run``), then free flight (``free_run``), up to the first step that is
+    not the kernel's (``fly``)."""
+    st = rig.driver.stroke
+    while not f.pylon_pending and f.k < rig.n_steps:
+        if f.phase == STROKE or f.k < st.forces_until_k:
+            end = kernel.stroke_run(rig.lockstep, look, st, f.k, f.alpha_prev_deg, f.separation_time_s, f.phase)
+            f.k, f.alpha_prev_deg, f.separation_time_s = end.k, end.alpha_prev_deg, end.separation_time_s
+            f.phase = end.phase
+            if end.over:
+                _stroke_over(rig, f)
+                continue
+            if f.phase == STROKE or f.k < st.forces_until_k:
+                return  # a look needs an exact query (or the run time)
+        end = kernel.free_run(rig.lockstep, look, f.k, f.alpha_prev_deg, f.separation_time_s, FREE, st.ejector_lbf)
+        f.k, f.alpha_prev_deg, f.separation_time_s = end.k, end.alpha_prev_deg, end.separation_time_s
+        return
+
+
 def _observe(rig: Rig, f: Flight):
-    """Step k up to its decisions: read, relative state, clearance, record, separation. Returns
-    (t, what was read, relative state) to go on with, or None if the release ends here."""
-    t, lk = f.k * rig.dt_s, rig.lockstep
+    """Step k up to its decisions: read, relative state, clearance, record, separation, the
+    applied forces. Returns (t, what was read, relative state) to go on with, or None if the
+    release ends here."""
+    t, lk, st = f.k * rig.dt_s, rig.lockstep, rig.driver.stroke
     x = kernel.read(lk)
     rel = kernel.Relative()
     kernel.relative(lk, x, rel)
@@ -343,13 +341,13 @@ def _observe(rig: Rig, f: Flight):
             f.min_time_s = t
         if contacts and not f.first_contact:
             f.first_contact = Contact(t, rig.part_names[contacts[0]])
-    kernel.record(lk, t, f.phase, x, f.ejector_lbf)
+    kernel.record(lk, t, f.phase, x, st.ejector_lbf)
     if f.separation_time_s is None and kernel.separated(lk, rel):
         f.separation_time_s = t
     if f.first_contact or f.k == rig.n_steps:
         return None
-    if f.k < f.stroke_forces_until:
-        _record_applied_forces(rig, f, t, x)
+    if f.k < st.forces_until_k:
+        kernel.record_applied(st, t, rel)
     return t, x, rel
 
 
@@ -372,34 +370,20 @@ def _own_pylon_at_cutoff(rig: Rig, f: Flight, t: float, rel) -> None:
         f.first_contact = Contact(t_cut, rig.part_names[rig.pylon])
 
 
-def _record_applied_forces(rig: Rig, f: Flight, t: float, x) -> None:
-    """What JSBSim applied this step (ECEF), for the impulse balance of the two bodies."""
-    ec_to_a = np.array(kernel.ecef_to_body9(*x[READ.ac_orient])).reshape(3, 3)
-    ec_to_s = np.array(kernel.ecef_to_body9(*x[READ.st_orient])).reshape(3, 3)
-    pa, ps = rig.pa, rig.ps
-    f.stroke_forces.append((t, ec_to_s.T @ np.array([ps["forces/fbx-external-lbs"], ps["forces/fby-external-lbs"],
-                                                 ps["forces/fbz-external-lbs"]]),
-                            ec_to_a.T @ np.array([0.0, pa["forces/fby-external-lbs"], pa["forces/fbz-external-lbs"]])))
-
-
 def _push(rig: Rig, f: Flight, now) -> None:
     """The ejectors' forces for the interval after the next one, and their reaction on the
-    aircraft; once they are done, free flight, and the own pylon counts."""
+    aircraft (the kernel's ``stroke_step``)."""
     t, _, rel = now
-    # The applied forces are recorded until three steps after the last push: the forces
-    # written now reach the reads a step later, and the sum over the samples (AB2) must
-    # include the zero samples after the last (tests/integration/test_two_way.py).
-    f.stroke_forces_until = f.k + 4
-    avg, last = rig.driver.step(t, np.array(rel.r_rel), np.array(rel.v_rel), np.array(rel.a_to_s.tuple9()).reshape(3, 3),
-                                np.array(rel.w_rel))
-    f.ejector_lbf = tuple(rig.driver.samples)
-    if rig.reaction is not None:
-        rig.reaction.write(avg, last)
-    if rig.driver.finished:
-        f.phase = FREE
-        if rig.pylon is not None:
-            rig.monitor.count_part(rig.pylon)
-            f.pylon_pending = True
+    if kernel.stroke_step(rig.driver.stroke, f.k, t, rel):
+        _stroke_over(rig, f)
+
+
+def _stroke_over(rig: Rig, f: Flight) -> None:
+    """The ejectors are done: free flight, and the own pylon counts (from the cut-off)."""
+    f.phase = FREE
+    if rig.pylon is not None:
+        rig.monitor.count_part(rig.pylon)
+        f.pylon_pending = True
 
 
 def _advance(rig: Rig, f: Flight, now) -> None:

@@ -35,18 +35,23 @@ def _fly(monkeypatch, scn, module):
     with monkeypatch.context() as m:
         for user in KERNEL_USERS:
             m.setattr(user, "kernel", module)
-        free_steps = [0]
-        free_run = module.free_run
+        # The steps each of the kernel's loops flew; where its first step is among its arguments.
+        flown, at = {"free_run": 0, "stroke_run": 0}, {"free_run": 2, "stroke_run": 3}
 
-        def counted(lk, look, k, *args):
-            end = free_run(lk, look, k, *args)
-            free_steps[0] += end.k - k
-            return end
+        def counting(name):
+            run = getattr(module, name)
 
-        m.setattr(module, "free_run", counted)
+            def counted(*args):
+                end = run(*args)
+                flown[name] += end.k - args[at[name]]
+                return end
+            return counted
+
+        for name in flown:
+            m.setattr(module, name, counting(name))
         steps = []
         res = release.run_release(scn, progress=lambda k, n: steps.append((k, n)))
-    return res, steps, free_steps[0]
+    return res, steps, flown
 
 
 CASES = {
@@ -73,8 +78,9 @@ def test_compiled_and_python_fly_the_same_release(monkeypatch, name):
     scn = CASES[name]
     ref, ref_steps, ref_free = _fly(monkeypatch, scn, _Module(kernels.pure()))
     res, steps, free = _fly(monkeypatch, scn, _Module(kernels.step))
-    if name != "reversed-ejectors":  # that one ends in the stroke
-        assert free > 0.5 * len(steps), "free_run flew too few steps to be tested"
+    if name != "reversed-ejectors":  # that one ends in the stroke, each of its steps an exact look
+        assert free["free_run"] > 0.5 * len(steps), "free_run flew too few steps to be tested"
+        assert free["stroke_run"] > 5, "stroke_run flew too few steps to be tested"
     assert free == ref_free
     assert res.verdict == ref.verdict and res.reason == ref.reason
     assert res.metrics == ref.metrics

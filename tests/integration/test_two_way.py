@@ -56,8 +56,8 @@ def test_ejector_reaction_impulse_equals_and_opposes_the_stores(runs):
     # along body x), through the rate integrator both models use, in ECEF.
     res = runs[("two-way", "7")]
     dt = res.scenario.dt_s
-    f_store = [f for _, f, _ in res.info["stroke_forces"]]
-    f_air = [f for _, _, f in res.info["stroke_forces"]]
+    f_store = [np.asarray(f) for _, f, _ in res.info["stroke_forces"]]
+    f_air = [np.asarray(f) for _, _, f in res.info["stroke_forces"]]
     i_store, i_air = _ab2_impulse(f_store, dt), _ab2_impulse(f_air, dt)
     assert np.linalg.norm(i_store) > 500.0  # ~12,000 lbf for ~0.05 s
     assert np.linalg.norm(i_store + i_air) < 0.01 * np.linalg.norm(i_store)
