@@ -29,6 +29,7 @@ cdef class FreeRunEnd:
     cdef public Py_ssize_t k
     cdef public object separation_time_s
     cdef public double alpha_prev_deg
+    cdef public bint ended
 
 @cython.locals(sl=double, cl=double, so=double, co=double, l00=double, l01=double, l02=double, l10=double,
                l11=double, l20=double, l21=double, l22=double, cps=double, sps=double, cth=double, sth=double,
@@ -102,9 +103,10 @@ cpdef double advance(Lockstep lk, Py_ssize_t k, list x, Relative o, double alpha
 @cython.locals(dt=double)
 cdef double _advance(Lockstep lk, Py_ssize_t k, double alpha, double mach, Relative o, double alpha_prev_deg) except? -1.0
 
-@cython.locals(o=Relative, n=Py_ssize_t, dt=double, t=double, row=Py_ssize_t, at=Py_ssize_t, before_ft=double)
+@cython.locals(o=Relative, n=Py_ssize_t, dt=double, t=double, row=Py_ssize_t, at=Py_ssize_t, before_ft=double,
+               ended=bint)
 cpdef FreeRunEnd free_run(Lockstep lk, LookState s, Py_ssize_t k, double alpha_prev_deg, object separation_time_s,
-                          object phase, tuple ejector_lbf)
+                          object phase, tuple ejector_lbf, object exact_look=*)
 
 @cython.locals(disc=double, q=double)
 cpdef tuple quadratic_roots(double a, double b, double c)
@@ -164,7 +166,7 @@ cdef class StrokeRunEnd:
     cdef public Py_ssize_t k, phase
     cdef public object separation_time_s
     cdef public double alpha_prev_deg
-    cdef public bint over
+    cdef public bint over, ended
 
 @cython.locals(out=list, off=list, i=Py_ssize_t, a=double, let_go=bint, x=double)
 cpdef void sample(Sampler sm, list avg_lbf, list last)
@@ -209,6 +211,6 @@ cpdef bint stroke_step(Stroke st, Py_ssize_t k, double t_s, Relative o)
 cpdef void record_applied(Stroke st, double t_s, Relative o)
 
 @cython.locals(o=Relative, n=Py_ssize_t, dt=double, t=double, row=Py_ssize_t, at=Py_ssize_t, before_ft=double,
-               over=bint)
+               over=bint, ended=bint)
 cpdef StrokeRunEnd stroke_run(Lockstep lk, LookState s, Stroke st, Py_ssize_t k, double alpha_prev_deg,
-                              object separation_time_s, Py_ssize_t phase)
+                              object separation_time_s, Py_ssize_t phase, object exact_look=*)

@@ -502,24 +502,31 @@ def _advance(lk, k, alpha, mach, o, alpha_prev_deg):
 
 class FreeRunEnd:
     """Where ``free_run`` stopped: the first step k it did not fly, the separation time (s; None
-    if the store has not separated) and the aircraft's alpha at the last step flown (deg)."""
+    if the store has not separated), the aircraft's alpha at the last step flown (deg), and
+    whether the release ended at step k (``ended``: its exact look found a contact; the step is
+    recorded, not flown on)."""
 
-    def __init__(self, k, separation_time_s, alpha_prev_deg):
+    def __init__(self, k, separation_time_s, alpha_prev_deg, ended=False):
         self.k = k
         self.separation_time_s = separation_time_s
         self.alpha_prev_deg = alpha_prev_deg
+        self.ended = ended
 
 
-def free_run(lk, s, k, alpha_prev_deg, separation_time_s, phase, ejector_lbf):
-    """The coupled free-flight steps from step k while k < n_steps and nothing but these is
-    due: read, relative state, the clearance monitor's travel and the looks its sphere bounds
-    settle (``s``, its LookState), record, separation, grid inputs, both FDM steps. Stops before
-    the first step whose look needs an exact (FCL) query, or at n_steps: that step is the
-    caller's, with the monitor as it was before it."""
+def free_run(lk, s, k, alpha_prev_deg, separation_time_s, phase, ejector_lbf, exact_look=None):
+    """The coupled free-flight steps from step k while k < n_steps: read, relative state, the
+    clearance monitor's travel and the looks its sphere bounds settle (``s``, its LookState),
+    record, separation, grid inputs, both FDM steps. A look that needs an exact (FCL) query is
+    the caller's ``exact_look(t_s, o)`` (o: the step's Relative), which makes the whole look
+    (its queries, then ``look_end``) and returns whether the release ends at this step (a
+    contact): then the step is recorded and the run stops there. Without one, the run stops
+    before such a step (that step is then the caller's, with the monitor as it was before it).
+    Stops at n_steps too."""
     o = Relative()
     n = lk.n_steps
     dt = lk.dt_s
     sep = separation_time_s
+    ended = False
     while k < n:
         t = k * dt
         # Read straight into the next record row; it counts only once recorded.
@@ -530,14 +537,18 @@ def free_run(lk, s, k, alpha_prev_deg, separation_time_s, phase, ejector_lbf):
         before_ft = s.unchecked_ft
         if moved(s, o.v_mag_fps, o.w_mag_rad_s, dt):
             if not look_begin(s, o.d0, o.d1, o.d2, None):
-                s.unchecked_ft = before_ft  # the caller's step moves the monitor itself
-                break
+                if exact_look is None:
+                    s.unchecked_ft = before_ft  # the caller's step moves the monitor itself
+                    break
+                ended = exact_look(t, o)
         _record_row(lk, row, t, phase, ejector_lbf)
         if sep is None and separated(lk, o):
             sep = t
+        if ended:
+            break
         alpha_prev_deg = _advance(lk, k, lk._rec[at + _ALPHA], lk._rec[at + _MACH], o, alpha_prev_deg)
         k += 1
-    return FreeRunEnd(k, sep, alpha_prev_deg)
+    return FreeRunEnd(k, sep, alpha_prev_deg, ended)
 
 
 # -- the ejector stroke's plain-float pieces -------------------------------------------------
@@ -1055,28 +1066,30 @@ def record_applied(st, t_s, o):
 class StrokeRunEnd:
     """Where ``stroke_run`` stopped: the first step k it did not fly, the separation time (s;
     None if the store has not separated), the aircraft's alpha at the last step flown (deg), the
-    phase (record.PHASES) and whether the last step flown ended the stroke (``over``)."""
+    phase (record.PHASES), whether the last step flown ended the stroke (``over``) and whether
+    the release ended at step k (``ended``, as ``FreeRunEnd``'s)."""
 
-    def __init__(self, k, separation_time_s, alpha_prev_deg, phase, over):
+    def __init__(self, k, separation_time_s, alpha_prev_deg, phase, over, ended=False):
         self.k = k
         self.separation_time_s = separation_time_s
         self.alpha_prev_deg = alpha_prev_deg
         self.phase = phase
         self.over = over
+        self.ended = ended
 
 
-def stroke_run(lk, s, st, k, alpha_prev_deg, separation_time_s, phase):
+def stroke_run(lk, s, st, k, alpha_prev_deg, separation_time_s, phase, exact_look=None):
     """The coupled steps of the stroke, and those after it while the applied forces are recorded
-    (``st.forces_until_k``), from step k while k < n_steps: as ``free_run``'s, with the applied
-    forces recorded (``record_applied``) and, in the stroke, the ejectors' push (``stroke_step``).
-    Stops before the first step whose look needs an exact (FCL) query (that step is the
-    caller's, with the monitor as it was before it), after the step that ended the stroke (the
-    own pylon counts from its cut-off: the caller's), or at n_steps."""
+    (``st.forces_until_k``), from step k while k < n_steps: as ``free_run``'s (its exact looks
+    too), with the applied forces recorded (``record_applied``) and, in the stroke, the
+    ejectors' push (``stroke_step``). Stops also after the step that ended the stroke (the own
+    pylon counts from its cut-off: the caller's)."""
     o = Relative()
     n = lk.n_steps
     dt = lk.dt_s
     sep = separation_time_s
     over = False
+    ended = False
     while k < n and (phase == _STROKE or k < st.forces_until_k):
         t = k * dt
         row = _next_row(lk)
@@ -1086,11 +1099,15 @@ def stroke_run(lk, s, st, k, alpha_prev_deg, separation_time_s, phase):
         before_ft = s.unchecked_ft
         if moved(s, o.v_mag_fps, o.w_mag_rad_s, dt):
             if not look_begin(s, o.d0, o.d1, o.d2, None):
-                s.unchecked_ft = before_ft  # the caller's step moves the monitor itself
-                break
+                if exact_look is None:
+                    s.unchecked_ft = before_ft  # the caller's step moves the monitor itself
+                    break
+                ended = exact_look(t, o)
         _record_row(lk, row, t, phase, st.ejector_lbf)
         if sep is None and separated(lk, o):
             sep = t
+        if ended:
+            break
         if k < st.forces_until_k:
             record_applied(st, t, o)
         if phase == _STROKE:
@@ -1101,4 +1118,4 @@ def stroke_run(lk, s, st, k, alpha_prev_deg, separation_time_s, phase):
         k += 1
         if over:
             break
-    return StrokeRunEnd(k, sep, alpha_prev_deg, phase, over)
+    return StrokeRunEnd(k, sep, alpha_prev_deg, phase, over, ended)

@@ -13,10 +13,10 @@ predicted from the relative velocity.
 
 The step's parts are the fast path's (storesep/kernels/step.py: read, relative state, record,
 grid inputs and both FDM steps, the monitor's travel and look rule, the ejectors' push), and so
-are the steps themselves where no exact FCL query is due: the stroke's and the few after it
-whose applied forces are recorded (``stroke_run``) and free flight's (``free_run``), each of
-which returns at the first step whose look needs one. The loop below flies those steps and the
-own pylon's cut-off from the same parts. Compiled or run as Python, the kernel gives the same
+are the steps themselves: the stroke's and the few after it whose applied forces are recorded
+(``stroke_run``) and free flight's (``free_run``), which hand a look that needs exact FCL
+queries to the clearance monitor and go on. The loop below flies the own pylon's cut-off and
+the last step from the same parts. Compiled or run as Python, the kernel gives the same
 floats (tests/integration/test_release_kernel.py).
 
 A rail launch (``launch = "rail"``, docs/missiles.md) has no stroke: its rail and tip-off phases
@@ -290,13 +290,21 @@ def _getters(pa: Props, ps: Props) -> list:
 
 def fly(rig: Rig, f: Flight) -> None:
     """Phases 2 and 3: the stroke, then free flight, to the run time or the first contact. The
-    kernel flies the steps it can (``_kernel_steps``); the others are flown here from the same
-    parts: those whose look needs an exact (FCL) query, the own pylon's cut-off, the last step
-    (and every step for a monitor without a ``look_state``, which looks at each)."""
+    kernel flies the steps it can (``_kernel_steps``), handing the looks that need exact (FCL)
+    queries to the monitor (``_look``); the others are flown here from the same parts: the own
+    pylon's cut-off and the last step (and every step for a monitor without a ``look_state``,
+    which looks at each)."""
     look = getattr(rig.monitor, "look_state", None)
+
+    def exact_look(t_s, rel):  # the kernel's step t_s needs the monitor's exact queries
+        _look(rig, f, t_s, rel)
+        return f.first_contact is not None
+
     while True:
         if look is not None:
-            _kernel_steps(rig, f, look)
+            _kernel_steps(rig, f, look, exact_look)
+            if f.first_contact:
+                return
         now = _observe(rig, f)
         if now is None:
             return
@@ -305,24 +313,36 @@ def fly(rig: Rig, f: Flight) -> None:
         _advance(rig, f, now)
 
 
-def _kernel_steps(rig: Rig, f: Flight, look) -> None:
+def _kernel_steps(rig: Rig, f: Flight, look, exact_look) -> None:
     """The kernel's steps from f.k: the stroke's and those after it while the applied forces
     are recorded (``stroke_run``), then free flight (``free_run``), up to the first step that is
-    not the kernel's (``fly``)."""
+    not the kernel's (``fly``) or a contact."""
     st = rig.driver.stroke
     while not f.pylon_pending and f.k < rig.n_steps:
         if f.phase == STROKE or f.k < st.forces_until_k:
-            end = kernel.stroke_run(rig.lockstep, look, st, f.k, f.alpha_prev_deg, f.separation_time_s, f.phase)
+            end = kernel.stroke_run(rig.lockstep, look, st, f.k, f.alpha_prev_deg, f.separation_time_s, f.phase,
+                                    exact_look)
             f.k, f.alpha_prev_deg, f.separation_time_s = end.k, end.alpha_prev_deg, end.separation_time_s
             f.phase = end.phase
             if end.over:
                 _stroke_over(rig, f)
                 continue
-            if f.phase == STROKE or f.k < st.forces_until_k:
-                return  # a look needs an exact query (or the run time)
-        end = kernel.free_run(rig.lockstep, look, f.k, f.alpha_prev_deg, f.separation_time_s, FREE, st.ejector_lbf)
+            if end.ended or f.phase == STROKE or f.k < st.forces_until_k:
+                return  # a contact (or the run time)
+        end = kernel.free_run(rig.lockstep, look, f.k, f.alpha_prev_deg, f.separation_time_s, FREE, st.ejector_lbf,
+                              exact_look)
         f.k, f.alpha_prev_deg, f.separation_time_s = end.k, end.alpha_prev_deg, end.separation_time_s
         return
+
+
+def _look(rig: Rig, f: Flight, t: float, rel) -> None:
+    """The monitor's look at step t's pose (after ``moved`` said it must): the minimum's time
+    if it fell, the first contact if one is found."""
+    contacts, fell = rig.monitor.check(np.array(rel.d_a), np.array(rel.a_to_s.tuple9()).reshape(3, 3))
+    if fell:
+        f.min_time_s = t
+    if contacts and not f.first_contact:
+        f.first_contact = Contact(t, rig.part_names[contacts[0]])
 
 
 def _observe(rig: Rig, f: Flight):
@@ -336,11 +356,7 @@ def _observe(rig: Rig, f: Flight):
     if f.pylon_pending:
         _own_pylon_at_cutoff(rig, f, t, rel)
     if rig.monitor.moved(rel.v_mag_fps, rel.w_mag_rad_s, rig.dt_s):
-        contacts, fell = rig.monitor.check(np.array(rel.d_a), np.array(rel.a_to_s.tuple9()).reshape(3, 3))
-        if fell:
-            f.min_time_s = t
-        if contacts and not f.first_contact:
-            f.first_contact = Contact(t, rig.part_names[contacts[0]])
+        _look(rig, f, t, rel)
     kernel.record(lk, t, f.phase, x, st.ejector_lbf)
     if f.separation_time_s is None and kernel.separated(lk, rel):
         f.separation_time_s = t

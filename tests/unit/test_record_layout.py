@@ -130,3 +130,24 @@ def test_history_reads_each_column_from_its_field():
         assert np.allclose(out[i, [COL[c] for c in ("u_rel_fps", "v_rel_fps", "w_rel_fps")]], v_rel, atol=1e-8)
         assert np.allclose(out[i, [COL[c] for c in ("p_rel_rad_s", "q_rel_rad_s", "r_rel_rad_s")]], w_rel,
                            atol=1e-12)
+
+
+@pytest.mark.parametrize("mode", list(MODULES))
+def test_free_run_hands_exact_looks_to_the_caller_and_stops_at_a_contact(mode):
+    k = MODULES[mode]
+    box = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0] + [0.0, 0.0, 0.0] + [0.1, 0.1, 0.1]  # at the CG
+    looks = []
+    lk = k.Lockstep(5, 0.01, (0.0, 0.0, 0.0), 1e6, [lambda: 0.5] * READ.size, [lambda v: None] * GRID.size,
+                    [lambda: None] * 2, None)
+    look = k.LookState(box, 1, 1.0, 1.25)  # its part's bound unknown: every look is exact
+
+    def exact_look(t_s, o):
+        looks.append((t_s, o.d0))
+        k.look_end(look)
+        return len(looks) == 3  # a contact at the third
+
+    end = k.free_run(lk, look, 0, 0.0, None, PHASES["free"], (0.0, 0.0))
+    assert (end.k, end.ended, lk.n_records, looks) == (0, False, 0, [])  # without a handler: stops before
+    end = k.free_run(lk, look, 0, 0.0, None, PHASES["free"], (0.0, 0.0), exact_look)
+    assert (end.k, end.ended, lk.n_records) == (2, True, 3)  # the contact's step recorded, not flown on
+    assert [t for t, _ in looks] == [0.0, 0.01, 0.02]
