@@ -35,6 +35,7 @@ from storesep.errors import InputError
 from storesep.release.case_schema import MANEUVER_TABLE, TRIM_KEYS
 from storesep.release.metrics import RUN_OUTCOME_COLUMNS, CaseResult, Outcome, Verdict
 from storesep.models.massdisp import MASS_INPUTS, NominalMass, solve_weights_lbf, weight_properties
+from storesep.studies import statistics
 from storesep.studies.mc_config import INPUTS, MonteCarloConfig
 from storesep.coefficients import COEFFICIENTS
 from storesep.io import study_folder
@@ -366,12 +367,9 @@ def _floats(rows, col):
 
 
 def _proportion(k: int, n: int) -> dict:
-    from scipy.stats import binomtest
-
     if n == 0:
         return {"k": 0, "n": 0, "p": None, "ci95": [None, None]}
-    ci = binomtest(k, n).proportion_ci(0.95, method="exact")
-    return {"k": k, "n": n, "p": k / n, "ci95": [float(ci.low), float(ci.high)]}
+    return {"k": k, "n": n, "p": k / n, "ci95": list(statistics.clopper_pearson(k, n))}
 
 
 def sensitivity(rows: list[dict], inputs) -> list[dict]:
@@ -381,8 +379,6 @@ def sensitivity(rows: list[dict], inputs) -> list[dict]:
     inputs) (Bonferroni: the chance that any input of an inert set ranks is at most SIGNIFICANCE).
     The significant come first, by |rho|; the rest after them, by |rho|, flagged: at this sample
     size their ranking is noise as far as the data can tell."""
-    from scipy.stats import spearmanr
-
     flown = [r for r in rows if r["verdict"] != Verdict.FAILED and r.get(RANKED, "") != ""]
     y = np.array([float(r[RANKED]) for r in flown])
     out = []
@@ -391,9 +387,9 @@ def sensitivity(rows: list[dict], inputs) -> list[dict]:
         if len(x) < 3 or np.ptp(x) == 0 or np.ptp(y) == 0:
             out.append({"input": name, "spearman_rho": None, "p_value": None, "significant": False})
             continue
-        res = spearmanr(x, y)
-        out.append({"input": name, "spearman_rho": float(res.statistic), "p_value": float(res.pvalue),
-                    "significant": bool(res.pvalue < SIGNIFICANCE / max(1, len(inputs)))})
+        rho, p_value = statistics.spearman(x, y)
+        out.append({"input": name, "spearman_rho": rho, "p_value": p_value,
+                    "significant": bool(p_value < SIGNIFICANCE / max(1, len(inputs)))})
     return sorted(out, key=lambda e: (not e["significant"], -abs(e["spearman_rho"] or 0.0)))
 
 
@@ -401,14 +397,12 @@ def quantile_ci95(values: np.ndarray, p: float) -> list:
     """The distribution-free 95 % interval of the p-quantile from order statistics: the sorted
     values at ranks l and u with P(l <= B < u) >= 0.95, B ~ Binomial(n, p). A bound beyond the
     sample (too few runs for so far a tail) is None."""
-    from scipy.stats import binom
-
     n = len(values)
     if n == 0:
         return [None, None]
     v = np.sort(values)
-    lo = int(binom.ppf(0.025, n, p))  # the lo-th smallest (1-based) bounds the quantile from below
-    hi = int(binom.ppf(0.975, n, p)) + 1
+    lo = statistics.binomial_quantile(0.025, n, p)  # the lo-th smallest (1-based) bounds the quantile from below
+    hi = statistics.binomial_quantile(0.975, n, p) + 1
     return [float(v[lo - 1]) if lo >= 1 else None, float(v[hi - 1]) if hi <= n else None]
 
 

@@ -71,3 +71,46 @@ def test_one_formatter_for_every_study_table():
     assert cell(third, exact=True) == repr(third) and float(cell(third, exact=True)) == third
     assert cell(third) == "0.333333333" and cell(np.float64(third)) == "0.333333333"
     assert cell(float("inf")) == "" and cell(None) == "" and cell(3) == "3" and cell("x") == "x"
+
+
+# The summary's statistics on scipy.special against scipy.stats' own (an independent evaluation:
+# scipy.stats finds the Clopper-Pearson bounds by root-finding on the binomial tails, to its
+# solver's tolerance of 2e-12, and its binomial quantile and Spearman's test by other code).
+
+@pytest.mark.parametrize("n", [1, 2, 5, 20, 100, 1000, 10000])
+def test_clopper_pearson_matches_scipy_stats(n):
+    from scipy.stats import binomtest
+
+    from storesep.studies.statistics import clopper_pearson
+
+    for k in sorted({0, 1, n // 3, n // 2, n - 1, n}):
+        ci = binomtest(k, n).proportion_ci(0.95, method="exact")
+        low, high = clopper_pearson(k, n)
+        assert low == pytest.approx(ci.low, abs=1e-11) and high == pytest.approx(ci.high, abs=1e-11), (k, n)
+
+
+def test_binomial_quantile_matches_scipy_stats():
+    from scipy.stats import binom
+
+    from storesep.studies.statistics import binomial_quantile
+
+    for n in (1, 3, 20, 40, 200, 1000, 10000):
+        for p in (0.01, 0.05, 0.5, 0.95):
+            for q in (0.025, 0.975):
+                assert binomial_quantile(q, n, p) == int(binom.ppf(q, n, p)), (q, n, p)
+
+
+@pytest.mark.parametrize("n,ties", [(3, False), (20, False), (20, True), (500, True)])
+def test_spearman_matches_scipy_stats(n, ties):
+    from scipy.stats import spearmanr
+
+    from storesep.studies.statistics import spearman
+
+    rng = np.random.default_rng(n)
+    x = rng.normal(size=n)
+    y = x + rng.normal(size=n)
+    if ties:
+        x, y = np.round(x, 1), np.round(y, 1)
+    ref = spearmanr(x, y)
+    rho, p_value = spearman(x, y)
+    assert rho == pytest.approx(ref.statistic, abs=1e-14) and p_value == pytest.approx(ref.pvalue, rel=1e-12, abs=1e-300)
