@@ -8,7 +8,9 @@ given back after it (storesep.parallel.pristine.give_back), as `storesep monteca
 In the worker each stage's function is wrapped and timed with process_time (user and system:
 copy-on-write faults included), and the give-back; the parent times what it does with a row
 (formatting, appending to runs.csv). After its release the worker also steps its two FDMs bare
-for the release's number of steps: the floor the JSBSim models set (not part of the release).
+for the release's number of steps, in turn as a coupled release steps them: the floor the JSBSim
+models set (not part of the release); and each model alone (one model's steps, then the other's:
+warmer caches than any coupled run has), printed beside it.
 ``--fork-per-release``: each release in a child forked for it alone (as a sweep flies them); the
 child's whole CPU (its start, the result's pickling and its exit included) then comes from the
 parent's RUSAGE_CHILDREN, and the parent's fork is timed. Prints a table of medians over the N
@@ -99,13 +101,19 @@ def child(job, trim_from=None):
     row = mc.run_one(job, trim_from)
     times = dict(_TIMES)
     del times["instrumented"]
-    if _KEPT:  # the floor: the two FDMs stepped bare for the release's number of steps
+    if _KEPT:  # the floor: the two FDMs stepped bare in turn for the release's number of steps
         res = _KEPT.pop()
+        run_a, run_s = (fdm.run for fdm in res.info["fdms"])
         c0 = time.process_time()
-        for fdm in res.info["fdms"]:
-            for _ in range(res.info["loop_steps"]):
-                fdm.run()
+        for _ in range(res.info["loop_steps"]):
+            run_a()
+            run_s()
         times["floor"] = time.process_time() - c0
+        c0 = time.process_time()
+        for run in (run_a, run_s):
+            for _ in range(res.info["loop_steps"]):
+                run()
+        times["floor, each model alone"] = time.process_time() - c0
         times["steps"] = res.info["loop_steps"]
     return times, row
 
@@ -172,7 +180,7 @@ def main():
     rest = med["run_release"] - sum(med[k] for k in parts if k != "trim (Newton from the base's trim)") - flight_python
     if fork_per_release:
         rows = [("parent: fork", med["parent: fork"]),
-                ("child: start, result, exit (outside run_one)", med["child"] - med["floor"] - med["run_one"])]
+                ("child: start, result, exit (outside run_one)", med["child"] - med["floor"] - med["floor, each model alone"] - med["run_one"])]
     else:
         rows = [("worker: the models given back", med["worker: the models given back"])]
     for k in parts:
@@ -190,8 +198,11 @@ def main():
     for k, v in rows:
         print(f"| {k} | {v:.2f} | {100 * v / total:.1f} % |")
     print(f"| **a release, all stages** | **{total:.2f}** | 100 % |")
-    print(f"the two FDMs stepped bare for the release's {med['steps']:.0f} steps (the floor): {med['floor']:.2f} ms, "
-          f"share of a release: {med['floor'] / total:.3f}")
+    alone = med["floor, each model alone"]
+    print(f"the two FDMs stepped bare, each alone, for the release's {med['steps']:.0f} steps: {alone:.2f} ms, "
+          f"share of a release: {alone / total:.3f}")
+    print(f"the two FDMs stepped bare in turn for the release's {med['steps']:.0f} steps (the floor): "
+          f"{med['floor']:.2f} ms, share of a release: {med['floor'] / total:.3f}")
 
 
 if __name__ == "__main__":

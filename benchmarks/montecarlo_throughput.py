@@ -14,13 +14,16 @@ system: forks, copy-on-write faults and exits included) and in the parent.
 
 The floor: what the two JSBSim models' own steps alone allow. WORKERS forked children at once
 (so that they share the machine as the Monte Carlo's workers do) each fly the base release once,
-then step its two FDMs bare (the aircraft, then the store with its grid tables) for the
-release's number of steps, ROUNDS times; a child's floor is 1 / (steps x the two bare steps'
-median time), the floor the sum over the children. It is measured just before and just after
-the Monte Carlo (this machine's speed drifts) and their mean is the floor. The line before the
-last compares CPU instead (a release's bare steps over the CPU a release took, children and
-parent), which other jobs on the machine move less. The last line ends in the throughput's ratio
-to the floor (goal: at least 0.5).
+then step its two FDMs bare for the release's number of steps, ROUNDS times, in turn (the
+aircraft, then the store with its grid tables, step after step: as a coupled release must step
+them, each model's step evicting some of the other's data from the caches); a child's floor is
+1 / (steps x the two bare steps' median time), the floor the sum over the children. Each model
+stepped alone for all the steps (one model's steps, then the other's: warmer caches than any
+coupled run has) is printed beside it. It is measured just before and just after the Monte
+Carlo (this machine's speed drifts) and their mean is the floor. The line before the last
+compares CPU instead (a release's bare steps over the CPU a release took, children and parent),
+which other jobs on the machine move less. The last line ends in the throughput's ratio to the
+floor in turn (goal: at least 0.5).
 """
 
 import functools
@@ -50,29 +53,45 @@ def _bare_s(fdm, steps: int) -> tuple[float, float]:
     return time.perf_counter() - t0, time.process_time() - c0
 
 
-def bare_release(scn) -> tuple[int, float, float]:
-    """In a child: (steps of one release's flight loop, median wall s and median CPU s of that
-    many bare steps of both of its FDMs)."""
+def _in_turn_s(fdm_a, fdm_s, steps: int) -> tuple[float, float]:
+    run_a, run_s = fdm_a.run, fdm_s.run
+    t0, c0 = time.perf_counter(), time.process_time()
+    for _ in range(steps):
+        run_a()
+        run_s()
+    return time.perf_counter() - t0, time.process_time() - c0
+
+
+def bare_release(scn) -> tuple[int, tuple[float, float], tuple[float, float]]:
+    """In a child: (steps of one release's flight loop, (median wall s, median CPU s) of that many
+    bare steps of both of its FDMs in turn, and the same stepped alone, one model after the
+    other). The rounds alternate the two ways."""
     from storesep.release.coupler import run_release
 
     res = run_release(scn, history_every_s=None, keep_fdms=True)
     steps = res.info["loop_steps"]
     fdm_a, fdm_s = res.info["fdms"]
-    rounds = [[a + b for a, b in zip(_bare_s(fdm_a, steps), _bare_s(fdm_s, steps))] for _ in range(ROUNDS)]
-    return steps, statistics.median(r[0] for r in rounds), statistics.median(r[1] for r in rounds)
+    turn, alone = [], []
+    for _ in range(ROUNDS):
+        turn.append(_in_turn_s(fdm_a, fdm_s, steps))
+        alone.append([a + b for a, b in zip(_bare_s(fdm_a, steps), _bare_s(fdm_s, steps))])
+    return steps, *((statistics.median(r[0] for r in way), statistics.median(r[1] for r in way)) for way in (turn, alone))
 
 
-def floor_per_s(scn, workers: int) -> tuple[float, int, float, float]:
-    """(releases/s the bare steps allow on ``workers`` cores at once, steps a release, median us
-    of the two bare steps, median CPU ms of a release's bare steps)."""
-    started = [forking.start(bare_release, scn) for _ in range(workers)]
-    got = []
-    for pid, fd in started:
-        with os.fdopen(fd, "rb") as fh:
-            got.append(forking.finish(pid, fh.read()))
-    steps = got[0][0]
-    return (sum(1.0 / w for _, w, _ in got), steps, statistics.median(w / steps for _, w, _ in got) * 1e6,
-            statistics.median(c for _, _, c in got) * 1e3)
+class Floor:
+    """The bare steps on ``workers`` cores at once: steps a release, and for the two models in
+    turn (``turn``) and alone (``alone``): (releases/s they allow, median us of the two bare
+    steps, median CPU ms of a release's bare steps)."""
+
+    def __init__(self, scn, workers: int):
+        started = [forking.start(bare_release, scn) for _ in range(workers)]
+        got = []
+        for pid, fd in started:
+            with os.fdopen(fd, "rb") as fh:
+                got.append(forking.finish(pid, fh.read()))
+        self.steps = steps = got[0][0]
+        self.turn, self.alone = ((sum(1.0 / g[way][0] for g in got), statistics.median(g[way][0] / steps for g in got) * 1e6,
+                                  statistics.median(g[way][1] for g in got) * 1e3) for way in (1, 2))
 
 
 def timing_releases(fork_per_release: bool) -> list:
@@ -102,7 +121,7 @@ def main():
     cfg = read_config(CONFIG, n=n)
     scn = base_scenario(cfg)
     print(f"load average before: {os.getloadavg()[0]:.2f} ({os.cpu_count()} cores)")
-    floor0, steps, us0, cpu_ms0 = floor_per_s(scn, workers)
+    before = Floor(scn, workers)
     forks = timing_releases("--fork-per-release" in sys.argv)
     with tempfile.TemporaryDirectory() as tmp:
         kids0, t0, cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN), time.perf_counter(), time.process_time()
@@ -114,9 +133,9 @@ def main():
     last_reap = max(t for k, t in forks if k == "reap")
     kids = (kids1.ru_utime + kids1.ru_stime) - (kids0.ru_utime + kids0.ru_stime)
     kids_sys = kids1.ru_stime - kids0.ru_stime
-    floor1, _, us1, cpu_ms1 = floor_per_s(scn, workers)
-    floor = 0.5 * (floor0 + floor1)
+    after = Floor(scn, workers)
     rate = n / wall
+    release_ms = (kids + cpu) / n * 1e3
     print(f"load average after: {os.getloadavg()[0]:.2f}")
     print(f"{n} releases ({s['runs_flown']} flown, {s['runs_failed']} failed), dt {cfg.dt_s:.6g} s, "
           f"{workers} workers: {wall:.1f} s")
@@ -125,15 +144,19 @@ def main():
     print(f"CPU per release: {kids / n * 1e3:.1f} ms in the children (of it {kids_sys / n * 1e3:.1f} ms system), "
           f"{cpu / n * 1e3:.1f} ms in the parent (the study's set-up included)")
     print(f"throughput: {rate:.2f} releases/s; projected time for 10,000 releases, min: {10000 / rate / 60:.2f}")
-    print(f"floor: {steps} steps a release, two bare JSBSim steps {us0:.2f} us before, {us1:.2f} us after: "
-          f"{floor0:.1f} and {floor1:.1f} releases/s, mean {floor:.1f}")
-    # The same comparison in CPU, which a shared machine's load moves less than wall time.
-    release_ms = (kids + cpu) / n * 1e3
-    bare_ms = 0.5 * (cpu_ms0 + cpu_ms1)
-    print(f"CPU: a release {release_ms:.1f} ms (children and parent), its bare JSBSim steps {bare_ms:.1f} ms: "
-          f"{bare_ms / release_ms:.3f}")
-    print(f"throughput / floor of the JSBSim steps: {rate / floor:.3f}")
-
+    ratios = {}
+    for way, what in (("alone", "each model stepped alone"), ("turn", "the two models in turn")):
+        (floor0, us0, cpu_ms0), (floor1, us1, cpu_ms1) = getattr(before, way), getattr(after, way)
+        floor, bare_ms = 0.5 * (floor0 + floor1), 0.5 * (cpu_ms0 + cpu_ms1)
+        print(f"floor, {what}: {before.steps} steps a release, two bare JSBSim steps {us0:.2f} us before, "
+              f"{us1:.2f} us after: {floor0:.1f} and {floor1:.1f} releases/s, mean {floor:.1f}")
+        # The same comparison in CPU, which a shared machine's load moves less than wall time.
+        ratios[way] = (bare_ms / release_ms, rate / floor, bare_ms)
+    for way, what in (("alone", "each model stepped alone"), ("turn", "the two models in turn")):
+        print(f"CPU: a release {release_ms:.1f} ms (children and parent), its bare JSBSim steps ({what}) "
+              f"{ratios[way][2]:.1f} ms: {ratios[way][0]:.3f}")
+    print(f"throughput / floor of the JSBSim steps, each model alone: {ratios['alone'][1]:.3f}")
+    print(f"throughput / floor of the JSBSim steps, the two models in turn: {ratios['turn'][1]:.3f}")
 
 if __name__ == "__main__":
     main()
