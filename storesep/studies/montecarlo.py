@@ -422,7 +422,7 @@ def summarize(rows: list[dict], cfg: MonteCarloConfig) -> dict:
         "probability_of_unsafe": _proportion(sum(r["verdict"] == Verdict.UNSAFE for r in flown), len(flown)),
         # Not shown unsafe, not safe either: to be flown longer before the probability is read.
         "probability_of_inconclusive": _proportion(sum(r["verdict"] == Verdict.INCONCLUSIVE for r in flown), len(flown)),
-        "ci_method": "Clopper-Pearson exact 95 % (scipy.stats.binomtest)",
+        "ci_method": "Clopper-Pearson exact 95 % (beta quantiles: scipy.special.betaincinv)",
         "min_miss_distance_ft": {
             "min": float(miss.min()) if len(miss) else None, "p01": q(0.01), "p05": q(0.05), "p50": q(0.5),
             "p95": q(0.95), "max": float(miss.max()) if len(miss) else None,
