@@ -22,8 +22,18 @@ stepped alone for all the steps (one model's steps, then the other's: warmer cac
 coupled run has) is printed beside it. It is measured just before and just after the Monte
 Carlo (this machine's speed drifts) and their mean is the floor. The line before the last
 compares CPU instead (a release's bare steps over the CPU a release took, children and parent),
-which other jobs on the machine move less. The last line ends in the throughput's ratio to the
-floor in turn (goal: at least 0.5).
+which other jobs on the machine move less.
+
+Paired in the workers: this machine's speed drifts by a factor up to 1.5 over seconds, so a floor
+measured apart from the releases, even just before and after, can be off by as much. So every
+PAIR_EVERY-th release of the Monte Carlo is followed, in its worker, by its two FDMs stepped bare
+for its number of steps, in turn and then each alone (before the models are given back; not part
+of any release), timed with the release. The ratio paired this way: those bare steps' CPU over the CPU a release
+took (the children's CPU less the paired bare steps', plus the parent's, over N), and over the
+release's own CPU alone (run_one, which leaves out the parent, the worker's pipes and the
+give-back). The wall time's share of the paired steps (summed over the workers, divided by their
+number) is taken off the Monte Carlo's wall time for its throughput. The last line ends in the
+CPU ratio paired in the workers (goal: at least 0.5).
 """
 
 import functools
@@ -40,10 +50,12 @@ sys.path.insert(0, str(ROOT))
 
 from storesep.parallel import forking  # noqa: E402
 from storesep.studies.mc_config import read_config  # noqa: E402
+from storesep.studies import montecarlo as mc  # noqa: E402
 from storesep.studies.montecarlo import base_scenario, run_montecarlo  # noqa: E402
 
 CONFIG = ROOT / "data" / "montecarlo" / "cruise_dispersions.toml"
 ROUNDS = 5
+PAIR_EVERY = 3
 
 
 def _bare_s(fdm, steps: int) -> tuple[float, float]:
@@ -94,6 +106,48 @@ class Floor:
                                   statistics.median(g[way][1] for g in got) * 1e3) for way in (1, 2))
 
 
+class Paired:
+    """The releases' floor paired in the workers (module docstring): each worker appends one line
+    a paired release to its own file in ``folder``: the release's CPU and wall s (run_one), its two
+    FDMs' bare steps' in turn, and the same steps each model alone."""
+
+    def __init__(self, folder: Path):
+        from storesep.release import coupler
+
+        self.folder, self.count, self.kept = folder, 0, []
+        self._run_one, self._run_release = mc.run_one, coupler.run_release
+
+        def keeping_fdms(scn, **kwargs):
+            self.kept.append(self._run_release(scn, keep_fdms=True, **kwargs))
+            return self.kept[-1]
+
+        def paired_run_one(job, trim_from=None):
+            c0, t0 = time.process_time(), time.perf_counter()
+            row = self._run_one(job, trim_from)
+            c1, t1 = time.process_time(), time.perf_counter()
+            self.count += 1
+            if self.count % PAIR_EVERY == 0 and self.kept:
+                res = self.kept[-1]
+                (fdm_a, fdm_s), steps = res.info["fdms"], res.info["loop_steps"]
+                wall, cpu = _in_turn_s(fdm_a, fdm_s, steps)
+                alone = [a + b for a, b in zip(_bare_s(fdm_a, steps), _bare_s(fdm_s, steps))]
+                with open(self.folder / f"{os.getpid()}.txt", "a") as fh:
+                    fh.write(f"{c1 - c0!r} {t1 - t0!r} {cpu!r} {wall!r} {alone[1]!r} {alone[0]!r}\n")
+            self.kept.clear()
+            return row
+
+        coupler.run_release, mc.run_one = keeping_fdms, paired_run_one
+
+    def undo(self):
+        from storesep.release import coupler
+
+        coupler.run_release, mc.run_one = self._run_release, self._run_one
+
+    def lines(self) -> list[tuple[float, ...]]:
+        return [tuple(map(float, line.split())) for f in sorted(self.folder.glob("*.txt"))
+                for line in f.read_text().splitlines()]
+
+
 def timing_releases(fork_per_release: bool) -> list:
     """The perf_counter times at which the Monte Carlo's releases start ("fork": its first worker
     forked) and end ("reap": each result received). ``fork_per_release``: fly them as the sweep
@@ -123,24 +177,32 @@ def main():
     print(f"load average before: {os.getloadavg()[0]:.2f} ({os.cpu_count()} cores)")
     before = Floor(scn, workers)
     forks = timing_releases("--fork-per-release" in sys.argv)
-    with tempfile.TemporaryDirectory() as tmp:
+    with tempfile.TemporaryDirectory() as tmp, tempfile.TemporaryDirectory() as pairs:
+        paired = Paired(Path(pairs))
         kids0, t0, cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN), time.perf_counter(), time.process_time()
         s = run_montecarlo(cfg, tmp, workers=workers, figures=False, progress=False)
         wall, cpu = time.perf_counter() - t0, time.process_time() - cpu0
         kids1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        paired.undo()
+        pairs_got = paired.lines()
     forking.stream_reusing = forking.stream_reusing.__wrapped__
     first_fork = min(t for k, t in forks if k == "fork")
     last_reap = max(t for k, t in forks if k == "reap")
     kids = (kids1.ru_utime + kids1.ru_stime) - (kids0.ru_utime + kids0.ru_stime)
     kids_sys = kids1.ru_stime - kids0.ru_stime
     after = Floor(scn, workers)
+    # The paired bare steps are no part of the Monte Carlo: their CPU and their wall share are
+    # taken off it.
+    bare_cpu, bare_wall = (sum(p[i] + p[i + 2] for p in pairs_got) for i in (2, 3))
+    kids -= bare_cpu
+    wall_all, wall = wall, wall - bare_wall / workers
     rate = n / wall
     release_ms = (kids + cpu) / n * 1e3
     print(f"load average after: {os.getloadavg()[0]:.2f}")
     print(f"{n} releases ({s['runs_flown']} flown, {s['runs_failed']} failed), dt {cfg.dt_s:.6g} s, "
-          f"{workers} workers: {wall:.1f} s")
+          f"{workers} workers: {wall:.1f} s ({wall_all:.1f} s with the paired bare steps)")
     print(f"serial wall time: {first_fork - t0:.2f} s before the first release (sampling, models, hashes), "
-          f"{t0 + wall - last_reap:.2f} s after the last release (the CSV in run order, the summary)")
+          f"{t0 + wall_all - last_reap:.2f} s after the last release (the CSV in run order, the summary)")
     print(f"CPU per release: {kids / n * 1e3:.1f} ms in the children (of it {kids_sys / n * 1e3:.1f} ms system), "
           f"{cpu / n * 1e3:.1f} ms in the parent (the study's set-up included)")
     print(f"throughput: {rate:.2f} releases/s; projected time for 10,000 releases, min: {10000 / rate / 60:.2f}")
@@ -157,6 +219,18 @@ def main():
               f"{ratios[way][2]:.1f} ms: {ratios[way][0]:.3f}")
     print(f"throughput / floor of the JSBSim steps, each model alone: {ratios['alone'][1]:.3f}")
     print(f"throughput / floor of the JSBSim steps, the two models in turn: {ratios['turn'][1]:.3f}")
+    floor_ms = statistics.mean(p[2] for p in pairs_got) * 1e3
+    own_ms = statistics.mean(p[0] for p in pairs_got) * 1e3
+    print(f"paired in the workers ({len(pairs_got)} releases, every {PAIR_EVERY}th): a release's bare JSBSim steps in "
+          f"turn {floor_ms:.1f} ms of CPU (mean), the release itself (run_one) {own_ms:.1f} ms: {floor_ms / own_ms:.3f}")
+    floor_wall_s = statistics.mean(p[3] for p in pairs_got)
+    print(f"throughput / floor of the JSBSim steps in turn paired in the workers ({workers / floor_wall_s:.1f} "
+          f"releases/s): {rate * floor_wall_s / workers:.3f}")
+    alone_ms = statistics.mean(p[4] for p in pairs_got) * 1e3
+    print(f"CPU: a release {release_ms:.1f} ms (children and parent), its bare JSBSim steps paired in the workers, "
+          f"each model alone {alone_ms:.1f} ms: {alone_ms / release_ms:.3f}")
+    print(f"CPU: a release {release_ms:.1f} ms (children and parent), its bare JSBSim steps in turn paired in the "
+          f"workers {floor_ms:.1f} ms: {floor_ms / release_ms:.3f}")
 
 if __name__ == "__main__":
     main()
