@@ -26,7 +26,7 @@ which other jobs on the machine move less.
 
 Paired in the workers: this machine's speed drifts by a factor up to 1.5 over seconds, so a floor
 measured apart from the releases, even just before and after, can be off by as much. So every
-PAIR_EVERY-th release of the Monte Carlo is followed, in its worker, by its two FDMs stepped bare
+PAIR_EVERY-th run of the Monte Carlo (by run number) is followed, in its worker, by its two FDMs stepped bare
 for its number of steps, in turn and then each alone (before the models are given back; not part
 of any release), timed with the release. The ratio paired this way: those bare steps' CPU over the CPU a release
 took (the children's CPU less the paired bare steps', plus the parent's, over N), and over the
@@ -114,7 +114,7 @@ class Paired:
     def __init__(self, folder: Path):
         from storesep.release import coupler
 
-        self.folder, self.count, self.kept = folder, 0, []
+        self.folder, self.kept = folder, []
         self._run_one, self._run_release = mc.run_one, coupler.run_release
 
         def keeping_fdms(scn, **kwargs):
@@ -125,8 +125,7 @@ class Paired:
             c0, t0 = time.process_time(), time.perf_counter()
             row = self._run_one(job, trim_from)
             c1, t1 = time.process_time(), time.perf_counter()
-            self.count += 1
-            if self.count % PAIR_EVERY == 0 and self.kept:
+            if job[0] % PAIR_EVERY == 0 and self.kept:  # by run number: a fork per release counts none
                 res = self.kept[-1]
                 (fdm_a, fdm_s), steps = res.info["fdms"], res.info["loop_steps"]
                 wall, cpu = _in_turn_s(fdm_a, fdm_s, steps)
@@ -221,7 +220,7 @@ def main():
     print(f"throughput / floor of the JSBSim steps, the two models in turn: {ratios['turn'][1]:.3f}")
     floor_ms = statistics.mean(p[2] for p in pairs_got) * 1e3
     own_ms = statistics.mean(p[0] for p in pairs_got) * 1e3
-    print(f"paired in the workers ({len(pairs_got)} releases, every {PAIR_EVERY}th): a release's bare JSBSim steps in "
+    print(f"paired in the workers ({len(pairs_got)} releases, one run in {PAIR_EVERY}): a release's bare JSBSim steps in "
           f"turn {floor_ms:.1f} ms of CPU (mean), the release itself (run_one) {own_ms:.1f} ms: {floor_ms / own_ms:.3f}")
     floor_wall_s = statistics.mean(p[3] for p in pairs_got)
     print(f"throughput / floor of the JSBSim steps in turn paired in the workers ({workers / floor_wall_s:.1f} "
