@@ -47,6 +47,7 @@ def _scenario(folder, text=SCENARIO, name="case.xml"):
     return folder / name
 
 
+@pytest.mark.slow
 def test_user_store_and_condition_from_the_users_folders(tmp_path, user_models):
     init = (AIRCRAFT_DIR / "f16" / "init_m080_h10k.xml").read_text().replace("> 10000 <", "> 12500 <")
     assert "> 12500 <" in init
@@ -103,6 +104,7 @@ def test_station_without_a_rack_point_is_refused(tmp_path, user_models):
                      str(geo), "[stations.3] rack_z_ft", "missing")
 
 
+@pytest.mark.slow
 def test_two_databases_side_by_side_in_one_matrix(tmp_path):
     shutil.copytree(GRIDS_DIR / "f16_sta7_generic", tmp_path / "what_if")
     done = _storesep("grid", "increment", GRIDS_DIR / "f16_sta7_generic", tmp_path / "clm_x2", "--coef", "CLM",

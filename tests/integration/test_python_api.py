@@ -40,6 +40,7 @@ def _first_python_block() -> tuple[str, str]:
     pytest.fail("no ```python block in README.md or docs/python_api.md")
 
 
+@pytest.mark.slow
 def test_documented_example_runs(tmp_path):
     """In a folder holding only a copy of scripts/: exit 0, a verdict printed, and the 2-case
     sweep's results.csv (the one results.csv the example leaves) has 2 rows with verdicts."""
@@ -58,6 +59,7 @@ def test_documented_example_runs(tmp_path):
     assert len(rows) == 2 and all(row["verdict"] in ("safe", "unsafe", "inconclusive") for row in rows)
 
 
+@pytest.mark.slow
 def test_every_python_block_of_the_api_doc_runs(tmp_path):
     """docs/python_api.md's python blocks, in order in one interpreter (a notebook's cells), in
     a folder holding only a copy of scripts/: exit 0, and the files the notebook section says

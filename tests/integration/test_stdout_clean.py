@@ -36,6 +36,7 @@ def test_aero_json_with_a_one_breakpoint_grid(one_mach):
     assert set(doc) >= {"totals", "isolated", "increment", "fade"}
 
 
+@pytest.mark.slow
 def test_run_json_with_a_one_breakpoint_grid(one_mach, tmp_path):
     text = (SCRIPTS_DIR / "examples" / "cruise_release.xml").read_text()
     text = text.replace('<store model="eglin_store" station="7"/>', f'<store model="eglin_store" station="7" grid="{one_mach}"/>')

@@ -4,6 +4,8 @@ first use, are exactly what `storesep grid build` writes for the same database a
 
 import os
 
+import pytest
+
 from storesep.grid.build import build
 from storesep.grid.format import load_database
 from storesep.grid.configuration import choose_grid, grid_tables, store_xml
@@ -12,6 +14,7 @@ from storesep.paths import DATA_DIR, PROJECT_ROOT
 SHIPPED = DATA_DIR / "grids" / "f16_sta7_generic"
 
 
+@pytest.mark.slow
 def test_build_is_the_same_bytes_from_an_absolute_or_a_relative_path(tmp_path, monkeypatch):
     a = build(load_database(SHIPPED), tmp_path / "a" / "grid_aero.xml", store_xml("eglin_store"))
     monkeypatch.chdir(PROJECT_ROOT)
@@ -19,6 +22,7 @@ def test_build_is_the_same_bytes_from_an_absolute_or_a_relative_path(tmp_path, m
     assert a.read_bytes() == b.read_bytes()
 
 
+@pytest.mark.slow
 def test_cached_tables_are_what_grid_build_writes(tmp_path):
     choice = choose_grid("f16", "7", "eglin_store")
     cached = grid_tables(choice, "eglin_store") / "grid_aero.xml"

@@ -45,6 +45,7 @@ def test_stations_of_one_side_fly_their_own_databases(models):
     assert max(abs(a.increment[c] - b.increment[c]) for c in a.increment) > 1e-3
 
 
+@pytest.mark.slow
 def test_mirrored_values_against_the_csv_read_apart():
     """At every node: mirrored(y) - iso == +-(value(-y) - iso), iso the node's isolated level."""
     db = load_database(GRIDS_DIR / "f16_sta7_generic")

@@ -1,10 +1,13 @@
 """Pins the grid figure: it returns a Figure, writes the optional path, and needs no JSBSim."""
 
+import pytest
+
 from storesep.models.geometry import load_geometry
 from storesep.grid.format import load_database
 from storesep.paths import DATA_DIR
 
 
+@pytest.mark.slow
 def test_grid_figure_returns_figure_and_writes(tmp_path):
     from storesep.plots.grid import grid_figure
 
