@@ -35,7 +35,7 @@ from storesep.errors import InputError
 from storesep.release.case_schema import MANEUVER_TABLE, TRIM_KEYS
 from storesep.release.metrics import RUN_OUTCOME_COLUMNS, CaseResult, Outcome, Verdict
 from storesep.models.massdisp import MASS_INPUTS, NominalMass, solve_weights_lbf, weight_properties
-from storesep.studies import statistics
+from storesep.studies import mc_statistics
 from storesep.studies.mc_config import INPUTS, MonteCarloConfig
 from storesep.coefficients import COEFFICIENTS
 from storesep.io import study_folder
@@ -369,7 +369,7 @@ def _floats(rows, col):
 def _proportion(k: int, n: int) -> dict:
     if n == 0:
         return {"k": 0, "n": 0, "p": None, "ci95": [None, None]}
-    return {"k": k, "n": n, "p": k / n, "ci95": list(statistics.clopper_pearson(k, n))}
+    return {"k": k, "n": n, "p": k / n, "ci95": list(mc_statistics.clopper_pearson(k, n))}
 
 
 def sensitivity(rows: list[dict], inputs) -> list[dict]:
@@ -387,7 +387,7 @@ def sensitivity(rows: list[dict], inputs) -> list[dict]:
         if len(x) < 3 or np.ptp(x) == 0 or np.ptp(y) == 0:
             out.append({"input": name, "spearman_rho": None, "p_value": None, "significant": False})
             continue
-        rho, p_value = statistics.spearman(x, y)
+        rho, p_value = mc_statistics.spearman(x, y)
         out.append({"input": name, "spearman_rho": rho, "p_value": p_value,
                     "significant": bool(p_value < SIGNIFICANCE / max(1, len(inputs)))})
     return sorted(out, key=lambda e: (not e["significant"], -abs(e["spearman_rho"] or 0.0)))
@@ -401,8 +401,8 @@ def quantile_ci95(values: np.ndarray, p: float) -> list:
     if n == 0:
         return [None, None]
     v = np.sort(values)
-    lo = statistics.binomial_quantile(0.025, n, p)  # the lo-th smallest (1-based) bounds the quantile from below
-    hi = statistics.binomial_quantile(0.975, n, p) + 1
+    lo = mc_statistics.binomial_quantile(0.025, n, p)  # the lo-th smallest (1-based) bounds the quantile from below
+    hi = mc_statistics.binomial_quantile(0.975, n, p) + 1
     return [float(v[lo - 1]) if lo >= 1 else None, float(v[hi - 1]) if hi <= n else None]
 
 

@@ -81,7 +81,7 @@ def test_one_formatter_for_every_study_table():
 def test_clopper_pearson_matches_scipy_stats(n):
     from scipy.stats import binomtest
 
-    from storesep.studies.statistics import clopper_pearson
+    from storesep.studies.mc_statistics import clopper_pearson
 
     for k in sorted({0, 1, n // 3, n // 2, n - 1, n}):
         ci = binomtest(k, n).proportion_ci(0.95, method="exact")
@@ -92,7 +92,7 @@ def test_clopper_pearson_matches_scipy_stats(n):
 def test_binomial_quantile_matches_scipy_stats():
     from scipy.stats import binom
 
-    from storesep.studies.statistics import binomial_quantile
+    from storesep.studies.mc_statistics import binomial_quantile
 
     for n in (1, 3, 20, 40, 200, 1000, 10000):
         for p in (0.01, 0.05, 0.5, 0.95):
@@ -104,7 +104,7 @@ def test_binomial_quantile_matches_scipy_stats():
 def test_spearman_matches_scipy_stats(n, ties):
     from scipy.stats import spearmanr
 
-    from storesep.studies.statistics import spearman
+    from storesep.studies.mc_statistics import spearman
 
     rng = np.random.default_rng(n)
     x = rng.normal(size=n)
