@@ -51,24 +51,42 @@ def critical_pressure(mach: float) -> float:
     return 2.0 / (GAMMA * m2) * (((2.0 + (GAMMA - 1.0) * m2) / (GAMMA + 1.0)) ** (GAMMA / (GAMMA - 1.0)) - 1.0)
 
 
-def surface_pressure(x_ft: np.ndarray, radius_ft: np.ndarray, mach: float) -> tuple[np.ndarray, np.ndarray]:
-    """(stations ft, Cp) on the body's surface by linearised subsonic source-line theory (module
-    docstring); ``x_ft`` aft from the nose, increasing, with the radius there."""
+def axial_perturbation(x_ft, radius_ft, mach: float, px_ft, pr_ft) -> np.ndarray:
+    """u/U, the axial perturbation speed of the body's source line (module docstring) at the field
+    points ``px_ft`` aft from the nose and ``pr_ft`` from the axis (arrays broadcast together, ft); the
+    body's profile ``x_ft`` increasing, with the radius there."""
     x = np.asarray(x_ft, float)
     r = np.asarray(radius_ft, float)
     length = float(x[-1] - x[0])
     xs = np.linspace(x[0], x[-1] + WAKE_LENGTHS * length, int(N_SOURCE_POINTS * (1 + WAKE_LENGTHS)))
     area = math.pi * np.interp(xs, x, r, right=r[-1]) ** 2
     source = np.gradient(area, xs)  # dS/dx
+    px, pr = np.broadcast_arrays(np.asarray(px_ft, float), np.asarray(pr_ft, float))
+    d = px.ravel()[:, None] - xs[None, :]
+    b2 = 1.0 - mach * mach
+    with np.errstate(invalid="ignore", divide="ignore"):
+        kernel = np.where(d == 0.0, 0.0, d / (d * d + b2 * pr.ravel()[:, None] ** 2) ** 1.5)
+    return (kernel @ source * (xs[1] - xs[0]) / (4.0 * math.pi)).reshape(px.shape)
+
+
+def surface_pressure(x_ft: np.ndarray, radius_ft: np.ndarray, mach: float) -> tuple[np.ndarray, np.ndarray]:
+    """(stations ft, Cp) on the body's surface by linearised subsonic source-line theory (module
+    docstring); ``x_ft`` aft from the nose, increasing, with the radius there."""
+    x = np.asarray(x_ft, float)
+    r = np.asarray(radius_ft, float)
     xe = np.linspace(x[0], x[-1], N_SOURCE_POINTS)
     re = np.interp(xe, x, r)
     slope = np.interp(xe, 0.5 * (x[1:] + x[:-1]), np.diff(r) / np.diff(x))
-    b2 = 1.0 - mach * mach
-    d = xe[:, None] - xs[None, :]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        kernel = np.where(d == 0.0, 0.0, d / (d * d + b2 * re[:, None] ** 2) ** 1.5)
-    u = kernel @ source * (xs[1] - xs[0]) / (4.0 * math.pi)
-    return xe, -2.0 * u - slope ** 2
+    return xe, -2.0 * axial_perturbation(x, r, mach, xe, re) - slope ** 2
+
+
+def dynamic_pressure_ratio(mach: float, u) -> np.ndarray:
+    """rho V^2 / (rho U^2) where the local speed is V = U (1 + u), ``u`` the axial perturbation,
+    by the isentropic energy equation from the freestream Mach number ``mach`` (the crossflow
+    components, of second order, left out)."""
+    v2 = (1.0 + np.asarray(u, float)) ** 2
+    sound2_ratio = 1.0 + 0.5 * (GAMMA - 1.0) * mach * mach * (1.0 - v2)  # a^2 / a_inf^2
+    return sound2_ratio ** (1.0 / (GAMMA - 1.0)) * v2
 
 
 def min_pressure(x_ft, radius_ft, mach: float) -> float:
