@@ -213,7 +213,7 @@ class StoreLoads:
 
     def __init__(self, shape: StoreShape | None = None, boattail_loss: bool = False, cross_every: int = 3,
                  cross_fraction: float = 0.5, axial=None, fin_stall: bool = False,
-                 fin_crossflow_cd: float = FLAT_PLATE_CD, crossflow_cd=None):
+                 fin_crossflow_cd: float = FLAT_PLATE_CD, crossflow_cd=None, fin_q_ratio: float = 1.0):
         """``axial(mach, alpha_deg)``: the store's isolated axial force coefficient at zero sideslip
         (default: the Eglin store's reference table, ``isolated.beta0``); ``fin_stall``: each fin's
         normal force as cna sin(i) cos(i) + a flat plate's crossflow drag sin^2(i) in its incidence i
@@ -221,12 +221,14 @@ class StoreLoads:
         ``fin_crossflow_cd`` the crossflow drag coefficient on the fin's area (default the flat plate's);
         ``crossflow_cd(crossflow_mach)``: the body's viscous crossflow factor eta Cdc at each station's
         crossflow Mach number (freestream Mach times the crossflow speed ratio; default
-        ETA_CROSSFLOW times CDC_CROSSFLOW at every crossflow Mach number)."""
+        ETA_CROSSFLOW times CDC_CROSSFLOW at every crossflow Mach number); ``fin_q_ratio``: a factor
+        on every fin's dynamic pressure (default 1: the fins in the sampled stream alone)."""
         self.shape = shape or eglin_shape()
         self.axial = axial or (lambda mach, alpha_deg: isolated.beta0("CAT", mach, alpha_deg))
         self.fin_stall = fin_stall
         self.fin_crossflow_cd = fin_crossflow_cd
         self.crossflow_cd = crossflow_cd
+        self.fin_q_ratio = fin_q_ratio
         s = self.shape
         area = math.pi * s.radius_ft ** 2
         if not boattail_loss:
@@ -331,7 +333,7 @@ class StoreLoads:
             n = np.array([math.cos(p), -math.sin(p)])  # fin normal in (y, z): perpendicular to (sin, cos)
             vn = vf[..., i, 1] * n[0] + vf[..., i, 2] * n[1]
             ut = np.maximum(vf[..., i, 0], 1e-9)
-            qr = np.sum(vf[..., i, :] ** 2, axis=-1)
+            qr = np.sum(vf[..., i, :] ** 2, axis=-1) * self.fin_q_ratio
             if self.fin_stall:
                 ang = np.arctan2(vn, vf[..., i, 0])  # incidence, +-180 deg (the fin trailing edge first beyond 90)
                 shape_fn = (cna * np.sin(ang) * np.cos(ang)

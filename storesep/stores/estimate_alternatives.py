@@ -1,4 +1,4 @@
-"""Published alternatives to three parts of the geometry-only estimate, measured on the Eglin store
+"""Published alternatives to four parts of the geometry-only estimate, measured on the Eglin store
 against its third-party table and not adopted (docs/store_estimate.md, "Alternatives measured"):
 
 - **the base pressure** (CA at alpha 0): the estimate's is Hoerner's for a body with a turbulent
@@ -21,7 +21,13 @@ against its third-party table and not adopted (docs/store_estimate.md, "Alternat
   form of the same term (USAF Stability and Control DATCOM, 1978, section 4.2.1.2): eta against the
   body's fineness ratio (figure 4.2.1.2-35a) and Cdc against the crossflow Mach number M sin(alpha)
   (figure 4.2.1.2-35b, below M1; subcritical crossflow, the curve the figure gives), the figures'
-  points as Digital DATCOM tabulates them (its subroutine BODYRT), read linearly between points.
+  points as Digital DATCOM tabulates them (its subroutine BODYRT), read linearly between points;
+- **the fins in the body's own flow** (CN and CLM, alpha 5-45 deg): the estimate's fins see the
+  freestream's dynamic pressure. The body's displacement speeds the flow up past its shoulders and
+  more so near Mach 1, where the fins stand. The alternative scales every fin's dynamic pressure by
+  its mean over the fins' planform in the flow of the body's source line (storesep.stores.transonic:
+  linearised subsonic theory, Goethert's rule; the local dynamic pressure from the local speed by
+  the isentropic energy equation), each fin's root on the body's surface.
 
     python -m storesep.stores.estimate_alternatives     # the three markdown tables of the page
 
@@ -39,8 +45,10 @@ from storesep.grid import isolated as table
 from storesep.grid.storeloads import FLAT_PLATE_CD, StoreLoads
 from storesep.stores.eglin import eglin_spec
 from storesep.stores.estimate import Estimate
+from storesep.stores import transonic
 from storesep.stores.transonic import NOSE_END_FRACTION
 from storesep.stores.validation import MACHS
+from storesep.units import IN_PER_FT
 
 ALPHAS_DEG = (5.0, 10.0, 20.0, 45.0)  # the table's points of the normal-force goal
 CROSSFLOW_ALPHAS_DEG = (5.0, 10.0, 20.0, 45.0, 75.0)  # every point of the table above zero
@@ -51,6 +59,8 @@ DATCOM_ETA = (0.56, 0.60, 0.66, 0.71, 0.74, 0.76, 0.775, 0.79)
 # DATCOM figure 4.2.1.2-35b: Cdc of a circular cylinder against the crossflow Mach number, below 1.
 DATCOM_CROSSFLOW_MACH = (0.0, 0.2, 0.3, 0.36, 0.4, 0.5, 0.6, 0.7, 0.77, 0.8, 0.86, 0.9, 0.98, 1.0)
 DATCOM_CDC = (1.2, 1.2, 1.21, 1.23, 1.27, 1.36, 1.5, 1.67, 1.75, 1.77, 1.8, 1.8, 1.8, 1.79)
+# Points of the fins' planform along the span and along each chord for its mean dynamic pressure.
+PLANFORM_POINTS = 24
 
 
 def fleeman_base(mach: float) -> float:
@@ -137,6 +147,39 @@ def crossflow_rows(est: Estimate, machs=MACHS, alphas_deg=CROSSFLOW_ALPHAS_DEG) 
     return rows
 
 
+def fin_q_ratio(est: Estimate, mach: float) -> float:
+    """The chord-weighted mean over the fins' planform of the local dynamic pressure in the body's
+    flow over the freestream's (module docstring), each fin's root on the body's surface."""
+    s = est.shape
+    x_ft = np.asarray(est.spec.body_x_in, float) / IN_PER_FT
+    r_ft = np.asarray(est.spec.body_radius_in, float) / IN_PER_FT
+    mid = (np.arange(PLANFORM_POINTS) + 0.5) / PLANFORM_POINTS
+    le = s.fin_root_le_ft + mid * (s.fin_tip_le_ft - s.fin_root_le_ft)  # leading edge at each span point
+    chord = s.fin_te_ft - le
+    px = le[:, None] + mid[None, :] * chord[:, None]
+    pr = np.interp(px, x_ft, r_ft) + mid[:, None] * s.fin_semispan_ft
+    q = transonic.dynamic_pressure_ratio(mach, transonic.axial_perturbation(x_ft, r_ft, mach, px, pr))
+    weight = np.broadcast_to(chord[:, None], px.shape)
+    return float(np.sum(q * weight) / np.sum(weight))
+
+
+def fin_flow_rows(est: Estimate, machs=MACHS, alphas_deg=ALPHAS_DEG) -> list[dict]:
+    """Rows {mach, alpha_deg, q_ratio, CN_table, CLM_table, CN estimate, CLM estimate, CN body's
+    flow, CLM body's flow} at beta 0."""
+    rows = []
+    for m in machs:
+        q = fin_q_ratio(est, m)
+        flow = StoreLoads(est.shape, axial=est.axial, fin_stall=True, fin_q_ratio=q)
+        for a in alphas_deg:
+            t = table.coefficients(m, a, 0.0)
+            row = {"mach": m, "alpha_deg": a, "q_ratio": q, "CN_table": float(t["CN"]), "CLM_table": float(t["CLM"])}
+            for v, ld in (("estimate", est.loads), ("body's flow", flow)):
+                c = ld.uniform(a, 0.0, m)
+                row.update({f"CN {v}": float(c["CN"]), f"CLM {v}": float(c["CLM"])})
+            rows.append(row)
+    return rows
+
+
 def _pct(value: float, ref: float) -> str:
     return f"{value:.3f} ({100.0 * (value / ref - 1.0):+.0f} %)"
 
@@ -173,7 +216,20 @@ def crossflow_markdown(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
+def fin_flow_markdown(rows: list[dict]) -> str:
+    head = ("| Mach | alpha deg | fins' q ratio | CN table | CN, estimate | CN, fins in the body's flow | CLM table "
+            "| CLM, estimate | CLM, fins in the body's flow |")
+    lines = [head, "|" + "---|" * (head.count("|") - 1)]
+    for r in rows:
+        cn = " | ".join(_pct(r[f"CN {v}"], r["CN_table"]) for v in ("estimate", "body's flow"))
+        clm = " | ".join(_pct(r[f"CLM {v}"], r["CLM_table"]) for v in ("estimate", "body's flow"))
+        lines.append(f"| {r['mach']:g} | {r['alpha_deg']:g} | {r['q_ratio']:.3f} | {r['CN_table']:.3f} | {cn} "
+                     f"| {r['CLM_table']:.3f} | {clm} |")
+    return "\n".join(lines)
+
+
 if __name__ == "__main__":
     estimate = Estimate(eglin_spec(MACHS))
     sys.stdout.write(axial_markdown(axial_rows(estimate)) + "\n\n" + fin_markdown(fin_rows(estimate)) + "\n\n"
-                     + crossflow_markdown(crossflow_rows(estimate)) + "\n")
+                     + crossflow_markdown(crossflow_rows(estimate)) + "\n\n"
+                     + fin_flow_markdown(fin_flow_rows(estimate)) + "\n")

@@ -117,6 +117,22 @@ def test_the_alternatives_tables_of_the_page_are_the_commands():
     assert alt.axial_markdown(alt.axial_rows(EST)) in doc, hint
     assert alt.fin_markdown(FINS) in doc, hint
     assert alt.crossflow_markdown(alt.crossflow_rows(EST)) in doc, hint
+    assert alt.fin_flow_markdown(alt.fin_flow_rows(EST)) in doc, hint
+
+
+def test_fins_in_the_bodys_flow_move_both_mach_numbers_alike():
+    """The fins' dynamic pressure in the body's source-line flow: above the freestream's at both
+    Mach numbers, rising under 3 % from M0.85 to M0.95; the moment's rise between them at 5 deg
+    changes by under a tenth of the table's, and M0.85's moment at 5-10 deg leaves 10 %."""
+    rows = {(r["mach"], r["alpha_deg"]): r for r in alt.fin_flow_rows(EST, alphas_deg=(5.0, 10.0))}
+    q_sub, q_tra = rows[0.85, 5.0]["q_ratio"], rows[0.95, 5.0]["q_ratio"]
+    assert 1.0 < q_sub < q_tra < 1.03 * q_sub
+    rise = {v: rows[0.95, 5.0][f"CLM {v}"] - rows[0.85, 5.0][f"CLM {v}"] for v in ("estimate", "body's flow")}
+    table_rise = rows[0.95, 5.0]["CLM_table"] - rows[0.85, 5.0]["CLM_table"]
+    assert abs(rise["body's flow"] - rise["estimate"]) < 0.1 * abs(table_rise)
+    for a in (5.0, 10.0):
+        r = rows[0.85, a]
+        assert r["CLM body's flow"] / r["CLM_table"] - 1.0 >= 0.10
 
 
 def test_datcom_crossflow_moves_high_alpha_not_the_goals_points():
