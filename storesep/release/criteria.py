@@ -13,7 +13,7 @@ Four criteria, and a fifth for rail launches, each with its margin (positive: me
   pylon, which the stroke leaves at its designed gap); margin = the least distance less the
   margin over the first kind (ft), and how far it came back toward the second (0 if never).
 - launcher clearance (rail launches): from the forward shoe's release on, through tip-off and
-  the free flight, the store keeps ``LAUNCHER_CLEARANCE_FT`` from its launcher (the station's
+  the free flight, the store keeps ``min_launcher_clearance_ft`` from its launcher (the station's
   pylon part); margin = the least distance less that (ft). Applied with the four above, which a
   rail launch meets as a drop does from its last shoe's release (its "end of stroke"), every
   part but the launcher held to the miss margin as a drop's are: the launcher, which the store
@@ -41,6 +41,13 @@ the store passes the parts nearest its carriage position; the error grows past i
 later (the table in docs/release_and_clearance.md, ``storesep validate eglin-method``). The
 stroke itself is exempt: its gaps are the rack's geometry and the ejectors' known forces, before
 the aerodynamics has acted long enough to be wrong by much.
+
+The launcher clearance is 1 in (0.083 ft): MIL-STD-1289D's least store-to-aircraft clearance
+(4.3.2.1), which that standard sets for the store at rest to cover its worst in-flight motion,
+held here over the motion itself, as a margin for what the tip-off model leaves out
+(docs/missiles.md: the loads on the store while it is on the rail, the out-of-plane tip-off, the
+rail's play and elasticity). The hangers' own gap to the launcher is the station's geometry
+(the carrier's geometry.toml); a launcher with less than this gap fails it from the start.
 """
 
 from __future__ import annotations
@@ -52,14 +59,6 @@ import numpy as np
 from storesep.release.history import COL
 from storesep.release.metrics import ReleaseMetrics, Verdict
 
-# The launcher clearance a rail-launched store keeps from the forward shoe's release on, ft:
-# MIL-STD-1289D's 1 in (25.4 mm) least store-to-aircraft clearance (4.3.2.1), which that
-# standard sets for the store at rest to cover its worst in-flight motion, held here over the
-# motion itself, as a margin for what the tip-off model leaves out (docs/missiles.md: the
-# loads on the store while it is on the rail, the out-of-plane tip-off, the rail's play and
-# elasticity). The hangers' own gap to the launcher is the station's geometry
-# (aircraft/f16/geometry.toml); a launcher with less than this gap fails it from the start.
-LAUNCHER_CLEARANCE_FT = 1.0 / 12.0
 # A rail launch's least misses after the last shoe to the parts storesep.clearance.model makes
 # from the geometry's wing and horizontal tail (their names' prefixes).
 PANEL_MISSES = (("min_miss_wing_after_stroke_ft", "wing_"),
@@ -136,7 +135,7 @@ def failures(scn, m: ReleaseMetrics) -> list[tuple[float, str]]:
     if m.margin_launcher_ft is not None and m.margin_launcher_ft < 0.0:
         failed.append((m.launcher_clearance_time_s, f"launcher clearance: {m.launcher_clearance_ft:.3f} ft from the "
                                                     f"launcher at {m.launcher_clearance_time_s:.3f} s "
-                                                    f"(< {LAUNCHER_CLEARANCE_FT * 12:g} in from the forward shoe's "
+                                                    f"(< {scn.min_launcher_clearance_ft * 12:g} in from the forward shoe's "
                                                     "release on)"))
     if m.miss_return_ft < 0.0:
         failed.append((m.end_of_stroke_time_s or 0.0, f"miss margin: came {-m.miss_return_ft:.3f} ft back toward "
@@ -298,11 +297,12 @@ def _at_stroke_end(distances, r_cg, t_s, end_of_stroke_s, first: int, judged, ma
     return then
 
 
-def launcher_metrics(clearance, launcher: int | None, launch_poses, t_s, first: int, replays) -> dict:
+def launcher_metrics(clearance, launcher: int | None, launch_poses, t_s, first: int, replays,
+                     required_ft: float) -> dict:
     """A rail launch's metrics: the launcher clearance, the least distance from the store to part
     ``launcher`` over tip-off (``launch_poses``, rail_launch.tipoff_poses, from the forward shoe's
     release) and the free flight from step ``first`` on (``replays``: minima.Replays over its
-    poses), with its time (s) and the margin to LAUNCHER_CLEARANCE_FT; the least misses (ft) to
+    poses), with its time (s) and the margin to ``required_ft``; the least misses (ft) to
     the wing and the horizontal tail from ``first`` on; and over tip-off the least miss to every
     other part, which part and when (s since the launch). All None for an ejector release
     (``launch_poses`` None) or a model without the part (``launcher`` None: the coupler refuses a
@@ -337,7 +337,7 @@ def launcher_metrics(clearance, launcher: int | None, launch_poses, t_s, first: 
     else:
         out.update(tipoff_min_miss_ft=None, tipoff_min_miss_part="", tipoff_min_miss_time_s=None)
     return {"launcher_clearance_ft": best[0], "launcher_clearance_time_s": best[1],
-            "margin_launcher_ft": best[0] - LAUNCHER_CLEARANCE_FT, **out}
+            "margin_launcher_ft": best[0] - required_ft, **out}
 
 
 def discriminating_metrics(scn, hist, t_s, steps, carriage_a, clearance, pylon, end_of_stroke_s,
@@ -355,7 +355,7 @@ def discriminating_metrics(scn, hist, t_s, steps, carriage_a, clearance, pylon, 
     out.update(miss_margin_metrics(clearance, *poses, t_s, end_of_stroke_s, scn.dt_s, scn.min_miss_margin_ft,
                                    replays, pylon if launch_poses is not None else None))
     first = 0 if end_of_stroke_s is None else int(np.searchsorted(t_s, end_of_stroke_s - 1e-12))
-    out.update(launcher_metrics(clearance, pylon, launch_poses, t_s, first, replays))
+    out.update(launcher_metrics(clearance, pylon, launch_poses, t_s, first, replays, scn.min_launcher_clearance_ft))
     out["margin_separation_ft"] = max_distance_ft - scn.separation_distance_ft
     return out
 

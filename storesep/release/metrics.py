@@ -146,7 +146,7 @@ class ReleaseMetrics:
                                                   "tip-off and free flight (blank: an ejector release)",
                                                   results=False)
     launcher_clearance_time_s: float | None = _column("when (since the launch)", results=False)
-    margin_launcher_ft: float | None = _column("launcher clearance: that distance less the required clearance "
+    margin_launcher_ft: float | None = _column("launcher clearance: that distance less min_launcher_clearance_ft "
                                                "(release/criteria.py; > 0: met, blank: an ejector release)",
                                                results=False)
     min_miss_wing_after_stroke_ft: float | None = _column("a rail launch's least distance to the wing's parts after "

@@ -76,7 +76,8 @@ class Scenario:
     per-foot overrides (lbf); ``cutoff``, ``store_rates``, ``coupling``, ``carrier``,
     ``release_compensation`` (see the comments below); ``separation_distance_ft`` ft; the
     criteria: ``criteria_window_ft`` ft, ``max_theta/psi_rel_deg`` deg,
-    ``max_p/q/r_rel_rad_s`` rad/s, ``min_miss_margin_ft`` ft, the safety factors (ratios);
+    ``max_p/q/r_rel_rad_s`` rad/s, ``min_miss_margin_ft`` ft, ``min_launcher_clearance_ft`` ft
+    (rail launches), the safety factors (ratios);
     ``loadout`` the other stores carried, "station=kind,..."."""
 
     name: str
@@ -118,6 +119,7 @@ class Scenario:
     max_q_rel_rad_s: float = _D["max_q_rel_rad_s"]
     max_r_rel_rad_s: float = _D["max_r_rel_rad_s"]
     min_miss_margin_ft: float = _D["min_miss_margin_ft"]
+    min_launcher_clearance_ft: float = _D["min_launcher_clearance_ft"]  # rail launches only
     part_factor: float = _D["part_factor"]
     store_factor: float = _D["store_factor"]
     part_factors: str = _D["part_factors"]

@@ -90,16 +90,43 @@ def test_the_launcher_clearance_covers_tip_off_and_free_flight(flown):
     assert flown.scenario.station == "9"
     assert m.launcher_clearance_ft <= m.min_miss_own_pylon_after_stroke_ft
     assert r.forward_exit_time_s <= m.launcher_clearance_time_s <= flown.column("t_s")[-1]
-    assert m.margin_launcher_ft == pytest.approx(m.launcher_clearance_ft - criteria.LAUNCHER_CLEARANCE_FT, abs=1e-15)
+    assert m.margin_launcher_ft == pytest.approx(m.launcher_clearance_ft - 1.0 / 12.0, abs=1e-15)
     assert m.miss_return_part != "pylon_9" and m.margin_miss_part != "pylon_9"
 
 
 def test_too_little_launcher_clearance_is_unsafe(flown):
     m = dataclasses.replace(flown.metrics, launcher_clearance_ft=0.05, launcher_clearance_time_s=0.2,
-                            margin_launcher_ft=0.05 - criteria.LAUNCHER_CLEARANCE_FT, miss_return_ft=0.0,
+                            margin_launcher_ft=0.05 - 1.0 / 12.0, miss_return_ft=0.0,
                             margin_miss_ft=0.1, first_contact_time_s=None, attitude_failure_time_s=None)
     v, reason = criteria.verdict(flown.scenario, m)
     assert v == Verdict.UNSAFE and reason.startswith("launcher clearance: 0.050 ft") and "0.200 s" in reason
+
+
+def test_the_launcher_clearance_is_the_cases_criterion(flown, tmp_path, capsys):
+    """A case that asks for more clearance than the flight keeps is unsafe for it, the margin
+    measured against what it asked (the flight itself unchanged); the XML gives it in
+    <criteria>, and a clearance that is not a positive number is one line."""
+    asked = flown.metrics.launcher_clearance_ft + 0.05
+    strict = run_release(flown.scenario.with_(min_launcher_clearance_ft=asked))
+    m = strict.metrics
+    assert m.launcher_clearance_ft == flown.metrics.launcher_clearance_ft
+    assert m.margin_launcher_ft == pytest.approx(-0.05, abs=1e-12)
+    v, reason = criteria.verdict(strict.scenario, m)
+    assert v == Verdict.UNSAFE and reason.startswith("launcher clearance: ")
+    assert f"< {asked * 12:g} in" in reason
+    text = SCRIPT.read_text(encoding="utf-8")
+    old = '<criteria separation_distance_ft="32.8"/>'
+    assert old in text
+    for value, code in (("0.2", None), ("-0.1", 2)):
+        path = tmp_path / f"clearance_{value}.xml"
+        path.write_text(text.replace(old, f'<criteria separation_distance_ft="32.8" '
+                                          f'min_launcher_clearance_ft="{value}"/>'), encoding="utf-8")
+        if code is None:
+            assert read_scenario(path).min_launcher_clearance_ft == 0.2
+        else:
+            assert main(["run", str(path), "--no-figures", "-o", str(tmp_path / "out")]) == code
+            err = capsys.readouterr().err.strip()
+            assert "\n" not in err and "min_launcher_clearance_ft" in err, err
 
 
 def test_a_far_field_database_is_at_best_inconclusive(flown):

@@ -11,7 +11,7 @@ from storesep.clearance.model import load_clearance, pylon_name
 from storesep.errors import InputError
 from storesep.models.carriage import store_carriage, store_lugs
 from storesep.models.geometry import DEFAULT_GEOMETRY, load_geometry
-from storesep.release.criteria import LAUNCHER_CLEARANCE_FT
+from storesep.release.case_schema import FIELD
 
 
 @pytest.fixture(scope="module")
@@ -35,7 +35,7 @@ def test_the_missile_hangs_under_the_launcher_with_the_hanger_gap(geo):
     lugs = store_lugs("aam7")
     top_ft = pose.cg_ft[2] + lugs.radius_in / 12.0  # the missile's top above its axis (structural z up)
     gap_ft = tip.pylon_z_bottom_ft - top_ft
-    assert gap_ft >= LAUNCHER_CLEARANCE_FT
+    assert gap_ft >= FIELD["min_launcher_clearance_ft"].default
     # Its aft hanger on the launcher, ahead of the launcher's aft end.
     aft_hanger_x_ft = pose.cg_ft[0] + (lugs.x_in[1] - lugs.cg_in[0]) / 12.0
     assert tip.pylon_le_x_ft < aft_hanger_x_ft < tip.pylon_le_x_ft + tip.pylon_chord_ft
