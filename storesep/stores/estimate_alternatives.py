@@ -105,19 +105,20 @@ def fin_loads(est: Estimate) -> dict[str, StoreLoads]:
             for v in FIN_VARIANTS}
 
 
+def _pitch_row(mach: float, alpha_deg: float, loads: dict[str, StoreLoads]) -> dict:
+    """{mach, alpha_deg, CN_table, CLM_table, CN <variant>, CLM <variant>} at beta 0."""
+    t = table.coefficients(mach, alpha_deg, 0.0)
+    row = {"mach": mach, "alpha_deg": alpha_deg, "CN_table": float(t["CN"]), "CLM_table": float(t["CLM"])}
+    for v, ld in loads.items():
+        c = ld.uniform(alpha_deg, 0.0, mach)
+        row.update({f"CN {v}": float(c["CN"]), f"CLM {v}": float(c["CLM"])})
+    return row
+
+
 def fin_rows(est: Estimate, machs=MACHS, alphas_deg=ALPHAS_DEG) -> list[dict]:
-    """Rows {mach, alpha_deg, CN_table, CLM_table, CN <variant>, CLM <variant>} at beta 0."""
+    """Rows of ``_pitch_row``, one variant per interference of the fins' crossflow term."""
     loads = fin_loads(est)
-    rows = []
-    for m in machs:
-        for a in alphas_deg:
-            t = table.coefficients(m, a, 0.0)
-            row = {"mach": m, "alpha_deg": a, "CN_table": float(t["CN"]), "CLM_table": float(t["CLM"])}
-            for v, ld in loads.items():
-                c = ld.uniform(a, 0.0, m)
-                row.update({f"CN {v}": float(c["CN"]), f"CLM {v}": float(c["CLM"])})
-            rows.append(row)
-    return rows
+    return [_pitch_row(m, a, loads) for m in machs for a in alphas_deg]
 
 
 def datcom_eta(shape) -> float:
@@ -133,18 +134,9 @@ def datcom_crossflow(shape):
 
 
 def crossflow_rows(est: Estimate, machs=MACHS, alphas_deg=CROSSFLOW_ALPHAS_DEG) -> list[dict]:
-    """Rows {mach, alpha_deg, CN_table, CLM_table, CN estimate, CLM estimate, CN DATCOM, CLM DATCOM}."""
+    """Rows of ``_pitch_row`` for the estimate and DATCOM's crossflow."""
     datcom = StoreLoads(est.shape, axial=est.axial, fin_stall=True, crossflow_cd=datcom_crossflow(est.shape))
-    rows = []
-    for m in machs:
-        for a in alphas_deg:
-            t = table.coefficients(m, a, 0.0)
-            row = {"mach": m, "alpha_deg": a, "CN_table": float(t["CN"]), "CLM_table": float(t["CLM"])}
-            for v, ld in (("estimate", est.loads), ("DATCOM", datcom)):
-                c = ld.uniform(a, 0.0, m)
-                row.update({f"CN {v}": float(c["CN"]), f"CLM {v}": float(c["CLM"])})
-            rows.append(row)
-    return rows
+    return [_pitch_row(m, a, {"estimate": est.loads, "DATCOM": datcom}) for m in machs for a in alphas_deg]
 
 
 def fin_q_ratio(est: Estimate, mach: float) -> float:
@@ -164,19 +156,13 @@ def fin_q_ratio(est: Estimate, mach: float) -> float:
 
 
 def fin_flow_rows(est: Estimate, machs=MACHS, alphas_deg=ALPHAS_DEG) -> list[dict]:
-    """Rows {mach, alpha_deg, q_ratio, CN_table, CLM_table, CN estimate, CLM estimate, CN body's
-    flow, CLM body's flow} at beta 0."""
+    """Rows of ``_pitch_row`` for the estimate and the fins in the body's flow, with the fins'
+    mean dynamic pressure ratio ``q_ratio``."""
     rows = []
     for m in machs:
         q = fin_q_ratio(est, m)
         flow = StoreLoads(est.shape, axial=est.axial, fin_stall=True, fin_q_ratio=q)
-        for a in alphas_deg:
-            t = table.coefficients(m, a, 0.0)
-            row = {"mach": m, "alpha_deg": a, "q_ratio": q, "CN_table": float(t["CN"]), "CLM_table": float(t["CLM"])}
-            for v, ld in (("estimate", est.loads), ("body's flow", flow)):
-                c = ld.uniform(a, 0.0, m)
-                row.update({f"CN {v}": float(c["CN"]), f"CLM {v}": float(c["CLM"])})
-            rows.append(row)
+        rows += [{**_pitch_row(m, a, {"estimate": est.loads, "body's flow": flow}), "q_ratio": q} for a in alphas_deg]
     return rows
 
 
@@ -194,38 +180,31 @@ def axial_markdown(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
-def fin_markdown(rows: list[dict]) -> str:
-    head = ("| Mach | alpha deg | CN table | " + " | ".join(f"CN, {v}" for v in FIN_VARIANTS)
-            + " | CLM table | " + " | ".join(f"CLM, {v}" for v in FIN_VARIANTS) + " |")
+def _pitch_markdown(rows: list[dict], labels: dict[str, str], q_ratio: bool = False) -> str:
+    """The table of ``_pitch_row`` rows, ``labels`` the column title of each variant; with the
+    fins' dynamic pressure ratio when ``q_ratio``."""
+    head = ("| Mach | alpha deg | " + ("fins' q ratio | " if q_ratio else "") + "CN table | "
+            + " | ".join(f"CN, {t}" for t in labels.values()) + " | CLM table | "
+            + " | ".join(f"CLM, {t}" for t in labels.values()) + " |")
     lines = [head, "|" + "---|" * (head.count("|") - 1)]
     for r in rows:
-        cn = " | ".join(_pct(r[f"CN {v}"], r["CN_table"]) for v in FIN_VARIANTS)
-        clm = " | ".join(_pct(r[f"CLM {v}"], r["CLM_table"]) for v in FIN_VARIANTS)
-        lines.append(f"| {r['mach']:g} | {r['alpha_deg']:g} | {r['CN_table']:.3f} | {cn} | {r['CLM_table']:.3f} | {clm} |")
+        q = f"{r['q_ratio']:.3f} | " if q_ratio else ""
+        cn = " | ".join(_pct(r[f"CN {v}"], r["CN_table"]) for v in labels)
+        clm = " | ".join(_pct(r[f"CLM {v}"], r["CLM_table"]) for v in labels)
+        lines.append(f"| {r['mach']:g} | {r['alpha_deg']:g} | {q}{r['CN_table']:.3f} | {cn} | {r['CLM_table']:.3f} | {clm} |")
     return "\n".join(lines)
+
+
+def fin_markdown(rows: list[dict]) -> str:
+    return _pitch_markdown(rows, {v: v for v in FIN_VARIANTS})
 
 
 def crossflow_markdown(rows: list[dict]) -> str:
-    head = ("| Mach | alpha deg | CN table | CN, estimate | CN, DATCOM's crossflow | CLM table | CLM, estimate "
-            "| CLM, DATCOM's crossflow |")
-    lines = [head, "|" + "---|" * (head.count("|") - 1)]
-    for r in rows:
-        cn = " | ".join(_pct(r[f"CN {v}"], r["CN_table"]) for v in ("estimate", "DATCOM"))
-        clm = " | ".join(_pct(r[f"CLM {v}"], r["CLM_table"]) for v in ("estimate", "DATCOM"))
-        lines.append(f"| {r['mach']:g} | {r['alpha_deg']:g} | {r['CN_table']:.3f} | {cn} | {r['CLM_table']:.3f} | {clm} |")
-    return "\n".join(lines)
+    return _pitch_markdown(rows, {"estimate": "estimate", "DATCOM": "DATCOM's crossflow"})
 
 
 def fin_flow_markdown(rows: list[dict]) -> str:
-    head = ("| Mach | alpha deg | fins' q ratio | CN table | CN, estimate | CN, fins in the body's flow | CLM table "
-            "| CLM, estimate | CLM, fins in the body's flow |")
-    lines = [head, "|" + "---|" * (head.count("|") - 1)]
-    for r in rows:
-        cn = " | ".join(_pct(r[f"CN {v}"], r["CN_table"]) for v in ("estimate", "body's flow"))
-        clm = " | ".join(_pct(r[f"CLM {v}"], r["CLM_table"]) for v in ("estimate", "body's flow"))
-        lines.append(f"| {r['mach']:g} | {r['alpha_deg']:g} | {r['q_ratio']:.3f} | {r['CN_table']:.3f} | {cn} "
-                     f"| {r['CLM_table']:.3f} | {clm} |")
-    return "\n".join(lines)
+    return _pitch_markdown(rows, {"estimate": "estimate", "body's flow": "fins in the body's flow"}, q_ratio=True)
 
 
 if __name__ == "__main__":
