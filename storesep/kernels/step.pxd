@@ -103,7 +103,13 @@ cpdef double advance(Lockstep lk, Py_ssize_t k, list x, Relative o, double alpha
 @cython.locals(dt=double)
 cdef double _advance(Lockstep lk, Py_ssize_t k, double alpha, double mach, Relative o, double alpha_prev_deg) except? -1.0
 
-@cython.locals(o=Relative, n=Py_ssize_t, dt=double, t=double, row=Py_ssize_t, at=Py_ssize_t, before_ft=double,
+cdef int _NOT_RECORDED, _RECORDED, _ENDED
+
+@cython.locals(at=Py_ssize_t, ended=bint, before_ft=double)
+cdef int _look_and_record(Lockstep lk, LookState s, Py_ssize_t row, double t_s, object phase, tuple ejector_lbf,
+                          object exact_look, Relative o) except -1
+
+@cython.locals(o=Relative, n=Py_ssize_t, dt=double, t=double, row=Py_ssize_t, at=Py_ssize_t, looked=int,
                ended=bint)
 cpdef FreeRunEnd free_run(Lockstep lk, LookState s, Py_ssize_t k, double alpha_prev_deg, object separation_time_s,
                           object phase, tuple ejector_lbf, object exact_look=*)
@@ -210,7 +216,7 @@ cpdef bint stroke_step(Stroke st, Py_ssize_t k, double t_s, Relative o)
 @cython.locals(g=list, fx=double, fy=double, fz=double, ay=double, az=double, s=Mat3, a=Mat3)
 cpdef void record_applied(Stroke st, double t_s, Relative o)
 
-@cython.locals(o=Relative, n=Py_ssize_t, dt=double, t=double, row=Py_ssize_t, at=Py_ssize_t, before_ft=double,
+@cython.locals(o=Relative, n=Py_ssize_t, dt=double, t=double, row=Py_ssize_t, at=Py_ssize_t, looked=int,
                over=bint, ended=bint)
 cpdef StrokeRunEnd stroke_run(Lockstep lk, LookState s, Stroke st, Py_ssize_t k, double alpha_prev_deg,
                               object separation_time_s, Py_ssize_t phase, object exact_look=*)

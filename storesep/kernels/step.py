@@ -500,6 +500,32 @@ def _advance(lk, k, alpha, mach, o, alpha_prev_deg):
     return alpha
 
 
+# What ``_look_and_record`` did with a step.
+_NOT_RECORDED, _RECORDED, _ENDED = 0, 1, 2
+
+
+def _look_and_record(lk, s, row, t_s, phase, ejector_lbf, exact_look, o):
+    """One coupled step's look, for ``free_run`` and ``stroke_run``: both FDMs' state read into
+    record row ``row`` (it counts only once recorded), the relative state into ``o``, the
+    clearance monitor's travel and the look its sphere bounds settle (``s``), then the row
+    recorded at ``t_s`` s. A look that needs an exact query is ``exact_look(t_s, o)``'s; without
+    one the step is left unrecorded, the monitor as it was (the caller's step moves it itself).
+    Returns _NOT_RECORDED, _RECORDED, or _ENDED (recorded; the exact look found a contact)."""
+    at = row + _RD
+    _read_at(lk, at)
+    _relative_at(lk._rec, at, lk.c0, lk.c1, lk.c2, o)
+    ended = False
+    before_ft = s.unchecked_ft
+    if moved(s, o.v_mag_fps, o.w_mag_rad_s, lk.dt_s):
+        if not look_begin(s, o.d0, o.d1, o.d2, None):
+            if exact_look is None:
+                s.unchecked_ft = before_ft
+                return _NOT_RECORDED
+            ended = exact_look(t_s, o)
+    _record_row(lk, row, t_s, phase, ejector_lbf)
+    return _ENDED if ended else _RECORDED
+
+
 class FreeRunEnd:
     """Where ``free_run`` stopped: the first step k it did not fly, the separation time (s; None
     if the store has not separated), the aircraft's alpha at the last step flown (deg), and
@@ -529,23 +555,16 @@ def free_run(lk, s, k, alpha_prev_deg, separation_time_s, phase, ejector_lbf, ex
     ended = False
     while k < n:
         t = k * dt
-        # Read straight into the next record row; it counts only once recorded.
         row = _next_row(lk)
-        at = row + _RD
-        _read_at(lk, at)
-        _relative_at(lk._rec, at, lk.c0, lk.c1, lk.c2, o)
-        before_ft = s.unchecked_ft
-        if moved(s, o.v_mag_fps, o.w_mag_rad_s, dt):
-            if not look_begin(s, o.d0, o.d1, o.d2, None):
-                if exact_look is None:
-                    s.unchecked_ft = before_ft  # the caller's step moves the monitor itself
-                    break
-                ended = exact_look(t, o)
-        _record_row(lk, row, t, phase, ejector_lbf)
+        looked = _look_and_record(lk, s, row, t, phase, ejector_lbf, exact_look, o)
+        if looked == _NOT_RECORDED:
+            break
         if sep is None and separated(lk, o):
             sep = t
+        ended = looked == _ENDED
         if ended:
             break
+        at = row + _RD
         alpha_prev_deg = _advance(lk, k, lk._rec[at + _ALPHA], lk._rec[at + _MACH], o, alpha_prev_deg)
         k += 1
     return FreeRunEnd(k, sep, alpha_prev_deg, ended)
@@ -1093,21 +1112,15 @@ def stroke_run(lk, s, st, k, alpha_prev_deg, separation_time_s, phase, exact_loo
     while k < n and (phase == _STROKE or k < st.forces_until_k):
         t = k * dt
         row = _next_row(lk)
-        at = row + _RD
-        _read_at(lk, at)
-        _relative_at(lk._rec, at, lk.c0, lk.c1, lk.c2, o)
-        before_ft = s.unchecked_ft
-        if moved(s, o.v_mag_fps, o.w_mag_rad_s, dt):
-            if not look_begin(s, o.d0, o.d1, o.d2, None):
-                if exact_look is None:
-                    s.unchecked_ft = before_ft  # the caller's step moves the monitor itself
-                    break
-                ended = exact_look(t, o)
-        _record_row(lk, row, t, phase, st.ejector_lbf)
+        looked = _look_and_record(lk, s, row, t, phase, st.ejector_lbf, exact_look, o)
+        if looked == _NOT_RECORDED:
+            break
         if sep is None and separated(lk, o):
             sep = t
+        ended = looked == _ENDED
         if ended:
             break
+        at = row + _RD
         if k < st.forces_until_k:
             record_applied(st, t, o)
         if phase == _STROKE:
