@@ -1,9 +1,11 @@
 """Argument types for the subcommands: a number that is not what the option needs is refused by
 the parser (one line, exit 2) before anything runs, instead of reaching the models as NaN,
-infinity, zero or a negative step."""
+infinity, zero or a negative step. Also the options the three batch studies (sweep, Monte Carlo,
+envelope) share, given once (``add_batch_options``)."""
 
 import argparse
 import math
+import os
 
 
 def _number(text: str) -> float:
@@ -62,3 +64,14 @@ class Parser(argparse.ArgumentParser):
 
     def error(self, message):
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def add_batch_options(p, figures_help: str) -> None:
+    """The options of a batch study: local workers (default 2, or the cores if fewer), no figures
+    (``figures_help`` says which), a dask scheduler, and the size caps lifted."""
+    p.add_argument("--workers", "-j", type=count, default=max(1, min(2, os.cpu_count() or 1)),
+                   help="local worker processes (default: 2 or the number of cores, if fewer)")
+    p.add_argument("--no-figures", action="store_true", help=figures_help)
+    p.add_argument("--scheduler", default=None, help="dask.distributed scheduler address (needs the 'dask' extra)")
+    p.add_argument("--large", action="store_true",
+                   help="run a study above the size caps (storesep/studies/size.py: releases, steps, core-hours)")

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 from storesep.cli import args as argtypes
@@ -39,11 +38,7 @@ def register(sub) -> None:
     p.add_argument("--run-time-s", type=argtypes.positive, default=3.0)
     p.add_argument("--dt-s", type=argtypes.positive, default=1.0 / 300.0, help="time step (default 1/300 s)")
     p.add_argument("--output", "-o", type=Path, default=Path("out/envelope"))
-    p.add_argument("--workers", "-j", type=argtypes.count, default=max(1, min(2, os.cpu_count() or 1)))
-    p.add_argument("--no-figures", action="store_true")
-    p.add_argument("--scheduler", default=None, help="dask.distributed scheduler address (needs the 'dask' extra)")
-    p.add_argument("--large", action="store_true",
-                   help="run a study above the size caps (storesep/studies/size.py: releases, steps, core-hours)")
+    argtypes.add_batch_options(p, "skip the figures")
     p.set_defaults(func=run)
 
 
@@ -55,8 +50,6 @@ def run(args) -> int:
     from storesep.errors import InputError
     from storesep.release.scenario import MANEUVERS
 
-    if args.workers < 1:
-        raise InputError("--workers", f"must be at least 1, got {args.workers}")
     if args.maneuver not in MANEUVERS:
         raise InputError("--maneuver", f"'{args.maneuver}', expected one of {', '.join(MANEUVERS)}")
     for name in ("run_time_s", "dt_s"):

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 from storesep.cli import args as argtypes
@@ -17,23 +16,15 @@ def register(sub) -> None:
     p.add_argument("--output", "-o", type=Path, default=Path("out/montecarlo"), help="output folder")
     p.add_argument("--n", type=argtypes.count, default=None, help="number of runs (overrides the file's n)")
     p.add_argument("--seed", type=argtypes.seed, default=None, help="seed (overrides the file's seed)")
-    p.add_argument("--workers", "-j", type=argtypes.count, default=max(1, min(2, os.cpu_count() or 1)),
-                   help="local worker processes (default: 2 or the number of cores, if fewer)")
-    p.add_argument("--no-figures", action="store_true", help="skip the figures")
-    p.add_argument("--scheduler", default=None, help="dask.distributed scheduler address (needs the 'dask' extra)")
-    p.add_argument("--large", action="store_true",
-                   help="run a study above the size caps (storesep/studies/size.py: releases, steps, core-hours)")
+    argtypes.add_batch_options(p, "skip the figures")
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
-    from storesep.errors import InputError
     from storesep.studies.mc_config import read_config
     from storesep.parallel.distributed import open_executor
     from storesep.studies.montecarlo import run_montecarlo
 
-    if args.workers < 1:
-        raise InputError("--workers", f"must be at least 1, got {args.workers}")
     from storesep.studies import size
     from storesep.studies.montecarlo import base_scenario
 

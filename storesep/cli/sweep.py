@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 from storesep.cli import args as argtypes
@@ -14,32 +13,24 @@ def register(sub) -> None:
                        "finish (an interrupted sweep resumes), per-case outputs and a report folder.")
     p.add_argument("--matrix", default="seed", help="'seed' (seed Table 5.3, 64 cases) or a TOML matrix file")
     p.add_argument("--output", "-o", type=Path, default=Path("out/sweep"), help="output folder (default out/sweep)")
-    p.add_argument("--workers", "-j", type=argtypes.count, default=max(1, min(2, os.cpu_count() or 1)),
-                   help="local worker processes (default: 2 or the number of cores, if fewer)")
     p.add_argument("--station", default=None,
                    help="fly every case from this station (its own grid database, or its mirror's reflected)")
     p.add_argument("--store", default=None,
                    help="fly this store in every case (a model folder on the search path; its grid database at "
                         "each case's station)")
-    p.add_argument("--no-figures", action="store_true", help="skip per-case and envelope figures")
+    argtypes.add_batch_options(p, "skip per-case and envelope figures")
     p.add_argument("--acmi", action="store_true",
                    help="also write each case's Tacview ACMI recording (cases/<name>/release.acmi)")
-    p.add_argument("--scheduler", default=None, help="dask.distributed scheduler address (needs the 'dask' extra)")
-    p.add_argument("--large", action="store_true",
-                   help="run a study above the size caps (storesep/studies/size.py: releases, steps, core-hours)")
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
     from storesep.studies.cases import check_case, read_matrix, seed_cases
     from storesep.studies import size
-    from storesep.errors import InputError
     from storesep.studies.report import write_report
     from storesep.parallel.distributed import open_executor
     from storesep.studies.sweep import run_sweep
 
-    if args.workers < 1:
-        raise InputError("--workers", f"must be at least 1, got {args.workers}")
     if args.matrix != "seed":
         expected = size.matrix_size(args.matrix)  # from the list lengths: before anything is built
         if expected is not None:
