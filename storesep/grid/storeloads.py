@@ -213,7 +213,8 @@ class StoreLoads:
 
     def __init__(self, shape: StoreShape | None = None, boattail_loss: bool = False, cross_every: int = 3,
                  cross_fraction: float = 0.5, axial=None, fin_stall: bool = False,
-                 fin_crossflow_cd: float = FLAT_PLATE_CD, crossflow_cd=None, fin_q_ratio: float = 1.0):
+                 fin_crossflow_cd: float = FLAT_PLATE_CD, crossflow_cd=None,
+                 fin_flow: tuple[float, float] = (1.0, 1.0)):
         """``axial(mach, alpha_deg)``: the store's isolated axial force coefficient at zero sideslip
         (default: the Eglin store's reference table, ``isolated.beta0``); ``fin_stall``: each fin's
         normal force as cna sin(i) cos(i) + a flat plate's crossflow drag sin^2(i) in its incidence i
@@ -221,14 +222,16 @@ class StoreLoads:
         ``fin_crossflow_cd`` the crossflow drag coefficient on the fin's area (default the flat plate's);
         ``crossflow_cd(crossflow_mach)``: the body's viscous crossflow factor eta Cdc at each station's
         crossflow Mach number (freestream Mach times the crossflow speed ratio; default
-        ETA_CROSSFLOW times CDC_CROSSFLOW at every crossflow Mach number); ``fin_q_ratio``: a factor
-        on every fin's dynamic pressure (default 1: the fins in the sampled stream alone)."""
+        ETA_CROSSFLOW times CDC_CROSSFLOW at every crossflow Mach number); ``fin_flow``: (axial speed,
+        density) of the air at the fins over the sampled stream's, the store's own displacement
+        flow (default (1, 1): the fins in the sampled stream alone); the crossflow is left as
+        sampled, so a faster axial flow lowers the fins' incidence."""
         self.shape = shape or eglin_shape()
         self.axial = axial or (lambda mach, alpha_deg: isolated.beta0("CAT", mach, alpha_deg))
         self.fin_stall = fin_stall
         self.fin_crossflow_cd = fin_crossflow_cd
         self.crossflow_cd = crossflow_cd
-        self.fin_q_ratio = fin_q_ratio
+        self.fin_flow = fin_flow
         s = self.shape
         area = math.pi * s.radius_ft ** 2
         if not boattail_loss:
@@ -294,6 +297,9 @@ class StoreLoads:
         n_ax = len(self.axis_pts)
         va = vel_rel[..., :n_ax, :]
         vf = vel_rel[..., n_ax:n_ax + len(self.fin_pts), :]
+        fin_speed, fin_density = self.fin_flow
+        if fin_speed != 1.0:
+            vf = vf * np.array([fin_speed, 1.0, 1.0])
         q_ratio = np.sum(va * va, axis=-1)  # local dynamic pressure / freestream
         u = va[..., 0]
         v = va[..., 1]
@@ -333,7 +339,7 @@ class StoreLoads:
             n = np.array([math.cos(p), -math.sin(p)])  # fin normal in (y, z): perpendicular to (sin, cos)
             vn = vf[..., i, 1] * n[0] + vf[..., i, 2] * n[1]
             ut = np.maximum(vf[..., i, 0], 1e-9)
-            qr = np.sum(vf[..., i, :] ** 2, axis=-1) * self.fin_q_ratio
+            qr = np.sum(vf[..., i, :] ** 2, axis=-1) * fin_density
             if self.fin_stall:
                 ang = np.arctan2(vn, vf[..., i, 0])  # incidence, +-180 deg (the fin trailing edge first beyond 90)
                 shape_fn = (cna * np.sin(ang) * np.cos(ang)

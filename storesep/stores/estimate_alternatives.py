@@ -22,14 +22,16 @@ against its third-party table and not adopted (docs/store_estimate.md, "Alternat
   body's fineness ratio (figure 4.2.1.2-35a) and Cdc against the crossflow Mach number M sin(alpha)
   (figure 4.2.1.2-35b, below M1; subcritical crossflow, the curve the figure gives), the figures'
   points as Digital DATCOM tabulates them (its subroutine BODYRT), read linearly between points;
-- **the fins in the body's own flow** (CN and CLM, alpha 5-45 deg): the estimate's fins see the
-  freestream's dynamic pressure. The body's displacement speeds the flow up past its shoulders and
-  more so near Mach 1, where the fins stand. The alternative scales every fin's dynamic pressure by
-  its mean over the fins' planform in the flow of the body's source line (storesep.stores.transonic:
-  linearised subsonic theory, Goethert's rule; the local dynamic pressure from the local speed by
-  the isentropic energy equation), each fin's root on the body's surface.
+- **the fins in the body's own flow** (CN and CLM, alpha 5-45 deg): the estimate's fins stand in
+  the freestream. The body's displacement speeds the axial flow up past its shoulders, more so
+  near Mach 1, and the air there is thinner. The alternative gives every fin the mean over the
+  fins' planform of the axial speed and the density in the flow of the body's source line
+  (storesep.stores.transonic: linearised subsonic theory, Goethert's rule; the density from the
+  local speed by the isentropic energy equation), each fin's root on the body's surface, the
+  crossflow as it was: the fins' linear lift goes with the local mass flux rho V, their
+  crossflow term with rho.
 
-    python -m storesep.stores.estimate_alternatives     # the three markdown tables of the page
+    python -m storesep.stores.estimate_alternatives     # the page's markdown tables
 
 Core module: no JSBSim, no matplotlib.
 """
@@ -139,30 +141,32 @@ def crossflow_rows(est: Estimate, machs=MACHS, alphas_deg=CROSSFLOW_ALPHAS_DEG) 
     return [_pitch_row(m, a, {"estimate": est.loads, "DATCOM": datcom}) for m in machs for a in alphas_deg]
 
 
-def fin_q_ratio(est: Estimate, mach: float) -> float:
-    """The chord-weighted mean over the fins' planform of the local dynamic pressure in the body's
-    flow over the freestream's (module docstring), each fin's root on the body's surface."""
+def fin_local_flow(est: Estimate, mach: float) -> tuple[float, float]:
+    """(axial speed V/U, density rho/rho_inf): their means over the fins' planform, weighted by
+    the chord, in the body's flow (module docstring), each fin's root on the body's surface."""
     s = est.shape
     x_ft = np.asarray(est.spec.body_x_in, float) / IN_PER_FT
     r_ft = np.asarray(est.spec.body_radius_in, float) / IN_PER_FT
     mid = (np.arange(PLANFORM_POINTS) + 0.5) / PLANFORM_POINTS
-    le = s.fin_root_le_ft + mid * (s.fin_tip_le_ft - s.fin_root_le_ft)  # leading edge at each span point
-    chord = s.fin_te_ft - le
-    px = le[:, None] + mid[None, :] * chord[:, None]
+    le = s.fin_root_le_ft + mid * (s.fin_tip_le_ft - s.fin_root_le_ft)  # the edges at each span point
+    te = s.fin_te_ft + mid * (s.fin_tip_le_ft + s.fin_tip_chord_ft - s.fin_te_ft)
+    px = le[:, None] + mid[None, :] * (te - le)[:, None]
     pr = np.interp(px, x_ft, r_ft) + mid[:, None] * s.fin_semispan_ft
-    q = transonic.dynamic_pressure_ratio(mach, transonic.axial_perturbation(x_ft, r_ft, mach, px, pr))
-    weight = np.broadcast_to(chord[:, None], px.shape)
-    return float(np.sum(q * weight) / np.sum(weight))
+    u = transonic.axial_perturbation(x_ft, r_ft, mach, px, pr)
+    weight = np.broadcast_to((te - le)[:, None], px.shape)
+    mean = lambda f: float(np.sum(f * weight) / np.sum(weight))  # noqa: E731
+    return mean(1.0 + u), mean(transonic.density_ratio(mach, u))
 
 
 def fin_flow_rows(est: Estimate, machs=MACHS, alphas_deg=ALPHAS_DEG) -> list[dict]:
     """Rows of ``_pitch_row`` for the estimate and the fins in the body's flow, with the fins'
-    mean dynamic pressure ratio ``q_ratio``."""
+    mean axial speed ``speed_ratio`` and density ``density_ratio`` (fin_local_flow)."""
     rows = []
     for m in machs:
-        q = fin_q_ratio(est, m)
-        flow = StoreLoads(est.shape, axial=est.axial, fin_stall=True, fin_q_ratio=q)
-        rows += [{**_pitch_row(m, a, {"estimate": est.loads, "body's flow": flow}), "q_ratio": q} for a in alphas_deg]
+        speed, density = fin_local_flow(est, m)
+        flow = StoreLoads(est.shape, axial=est.axial, fin_stall=True, fin_flow=(speed, density))
+        rows += [{**_pitch_row(m, a, {"estimate": est.loads, "body's flow": flow}), "speed_ratio": speed,
+                  "density_ratio": density} for a in alphas_deg]
     return rows
 
 
@@ -180,18 +184,19 @@ def axial_markdown(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
-def _pitch_markdown(rows: list[dict], labels: dict[str, str], q_ratio: bool = False) -> str:
-    """The table of ``_pitch_row`` rows, ``labels`` the column title of each variant; with the
-    fins' dynamic pressure ratio when ``q_ratio``."""
-    head = ("| Mach | alpha deg | " + ("fins' q ratio | " if q_ratio else "") + "CN table | "
+def _pitch_markdown(rows: list[dict], labels: dict[str, str], extras: dict[str, str] | None = None) -> str:
+    """The table of ``_pitch_row`` rows, ``labels`` the column title of each variant; ``extras``
+    the title of each further number of a row (key -> title), after the angle of attack."""
+    extras = extras or {}
+    head = ("| Mach | alpha deg | " + "".join(f"{t} | " for t in extras.values()) + "CN table | "
             + " | ".join(f"CN, {t}" for t in labels.values()) + " | CLM table | "
             + " | ".join(f"CLM, {t}" for t in labels.values()) + " |")
     lines = [head, "|" + "---|" * (head.count("|") - 1)]
     for r in rows:
-        q = f"{r['q_ratio']:.3f} | " if q_ratio else ""
+        more = "".join(f"{r[k]:.3f} | " for k in extras)
         cn = " | ".join(_pct(r[f"CN {v}"], r["CN_table"]) for v in labels)
         clm = " | ".join(_pct(r[f"CLM {v}"], r["CLM_table"]) for v in labels)
-        lines.append(f"| {r['mach']:g} | {r['alpha_deg']:g} | {q}{r['CN_table']:.3f} | {cn} | {r['CLM_table']:.3f} | {clm} |")
+        lines.append(f"| {r['mach']:g} | {r['alpha_deg']:g} | {more}{r['CN_table']:.3f} | {cn} | {r['CLM_table']:.3f} | {clm} |")
     return "\n".join(lines)
 
 
@@ -204,7 +209,8 @@ def crossflow_markdown(rows: list[dict]) -> str:
 
 
 def fin_flow_markdown(rows: list[dict]) -> str:
-    return _pitch_markdown(rows, {"estimate": "estimate", "body's flow": "fins in the body's flow"}, q_ratio=True)
+    return _pitch_markdown(rows, {"estimate": "estimate", "body's flow": "fins in the body's flow"},
+                           {"speed_ratio": "fins' V/U", "density_ratio": "fins' rho/rho_inf"})
 
 
 if __name__ == "__main__":

@@ -80,13 +80,13 @@ def surface_pressure(x_ft: np.ndarray, radius_ft: np.ndarray, mach: float) -> tu
     return xe, -2.0 * axial_perturbation(x, r, mach, xe, re) - slope ** 2
 
 
-def dynamic_pressure_ratio(mach: float, u) -> np.ndarray:
-    """rho V^2 / (rho U^2) where the local speed is V = U (1 + u), ``u`` the axial perturbation,
-    by the isentropic energy equation from the freestream Mach number ``mach`` (the crossflow
+def density_ratio(mach: float, u) -> np.ndarray:
+    """rho / rho_inf where the local speed is V = U (1 + u), ``u`` the axial perturbation, by the
+    isentropic energy equation from the freestream Mach number ``mach`` (the crossflow
     components, of second order, left out)."""
     v2 = (1.0 + np.asarray(u, float)) ** 2
     sound2_ratio = 1.0 + 0.5 * (GAMMA - 1.0) * mach * mach * (1.0 - v2)  # a^2 / a_inf^2
-    return sound2_ratio ** (1.0 / (GAMMA - 1.0)) * v2
+    return sound2_ratio ** (1.0 / (GAMMA - 1.0))
 
 
 def min_pressure(x_ft, radius_ft, mach: float) -> float:

@@ -120,19 +120,22 @@ def test_the_alternatives_tables_of_the_page_are_the_commands():
     assert alt.fin_flow_markdown(alt.fin_flow_rows(EST)) in doc, hint
 
 
-def test_fins_in_the_bodys_flow_move_both_mach_numbers_alike():
-    """The fins' dynamic pressure in the body's source-line flow: above the freestream's at both
-    Mach numbers, rising under 3 % from M0.85 to M0.95; the moment's rise between them at 5 deg
-    changes by under a tenth of the table's, and M0.85's moment at 5-10 deg leaves 10 %."""
+def test_fins_in_the_bodys_flow_carry_barely_more_mass_flux_nearer_mach_1():
+    """The fins in the body's source-line flow: a faster and thinner axial flow at both Mach numbers,
+    more so at M0.95, with a mass flux within 2 % of the freestream's and less of it at M0.95; the
+    moment's rise from M0.85 to M0.95 at 5-10 deg moves the other way from the table's, by under a
+    tenth of it, and M0.85's moment stays within 5 % of the table at 5-10 deg."""
+    flow = {m: alt.fin_local_flow(EST, m) for m in MACHS}
+    (v_sub, rho_sub), (v_tra, rho_tra) = flow[0.85], flow[0.95]
+    assert 1.0 < v_sub < v_tra and 1.0 > rho_sub > rho_tra
+    assert 1.0 < v_tra * rho_tra < v_sub * rho_sub < 1.02
     rows = {(r["mach"], r["alpha_deg"]): r for r in alt.fin_flow_rows(EST, alphas_deg=(5.0, 10.0))}
-    q_sub, q_tra = rows[0.85, 5.0]["q_ratio"], rows[0.95, 5.0]["q_ratio"]
-    assert 1.0 < q_sub < q_tra < 1.03 * q_sub
-    rise = {v: rows[0.95, 5.0][f"CLM {v}"] - rows[0.85, 5.0][f"CLM {v}"] for v in ("estimate", "body's flow")}
-    table_rise = rows[0.95, 5.0]["CLM_table"] - rows[0.85, 5.0]["CLM_table"]
-    assert abs(rise["body's flow"] - rise["estimate"]) < 0.1 * abs(table_rise)
     for a in (5.0, 10.0):
+        rise = {v: rows[0.95, a][f"CLM {v}"] - rows[0.85, a][f"CLM {v}"] for v in ("estimate", "body's flow")}
+        table_rise = rows[0.95, a]["CLM_table"] - rows[0.85, a]["CLM_table"]
+        assert table_rise < 0.0 < rise["body's flow"] - rise["estimate"] < 0.1 * abs(table_rise)
         r = rows[0.85, a]
-        assert r["CLM body's flow"] / r["CLM_table"] - 1.0 >= 0.10
+        assert r["CLM body's flow"] == pytest.approx(r["CLM_table"], rel=0.05)
 
 
 def test_datcom_crossflow_moves_high_alpha_not_the_goals_points():
