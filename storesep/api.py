@@ -137,9 +137,10 @@ def scenario(name: str, **fields) -> Scenario:
     ``maneuver`` level/climb/descent/pullup/turn, ``gamma_deg`` deg, ``nz`` g, ``phi_deg`` deg,
     ``station``, ``ejector_fwd_lbf``/``ejector_aft_lbf`` lbf, ``run_time_s`` s, ``dt_s`` s,
     ``cutoff``, ``store_rates``, ``coupling``, ``carrier``, ``release_compensation``, the criteria
-    but the separation distance and the launcher clearance, ``part_factors``, ``loadout``,
-    ``aircraft``, ``store_model``, ``grid`` (a folder, relative to the working folder); the others
-    (a rail launch's) by ``Scenario.with_``. A field not given takes the matrix default. Checked
+    but the separation distance (``Scenario.with_`` sets it), ``part_factors``, ``loadout``,
+    ``aircraft``, ``store_model``, ``grid`` (a folder, relative to the working folder), and a
+    powered or rail-launched store's ``launch``, ``rail_length_ft`` ft, ``detent_force_lbf`` lbf,
+    ``rail_friction``, ``ignition_delay_s`` s. A field not given takes the matrix default. Checked
     as a matrix's case is, in the same words: InputError naming the field otherwise (a level case
     given ``nz`` among them). E.g. ``storesep.scenario("pull", maneuver="pullup", nz=4.0, mach=0.9)``."""
     from storesep.studies.cases import one_case, scenario_from_case

@@ -1,12 +1,13 @@
 """The column tables of docs/outputs.md, made from the code: the trajectory's HISTORY_COLUMNS,
-results.csv's RESULT_COLUMNS and the Monte Carlo's RUN_COLUMNS. Every column takes its unit from
+results.csv's RESULT_COLUMNS (and the columns a sweep of powered or rail-launched stores adds) and
+the Monte Carlo's RUN_COLUMNS. Every column takes its unit from
 its name (storesep.io.column_units, docs/conventions.md's naming rule). What a case produced (its
 verdict, trim status and metrics) has its meaning in the fields of storesep.release.metrics'
 Outcome and ReleaseMetrics; the other columns (the trajectory's, a case's inputs, the resume
 keys) theirs in MEANING below (the Monte Carlo inputs' from storesep.studies.mc_config.INPUTS).
 
-    python tools/outputs_doc.py trajectory|results|runs    print one table
-    python tools/outputs_doc.py --write                    rewrite the three in docs/outputs.md
+    python tools/outputs_doc.py trajectory|results|rail|runs    print one table
+    python tools/outputs_doc.py --write                         rewrite the four in docs/outputs.md
 
 tests/unit/test_outputs_doc.py fails while docs/outputs.md holds other tables than these.
 """
@@ -73,6 +74,14 @@ MEANING = {
     "store_model": "the store model (a folder on the model search path, e.g. eglin_store)",
     "grid": "the grid database folder the case named; empty: its station's own (summary.json `grid_database` says "
             "which it flew)",
+    # results.csv: a powered or rail-launched store's inputs (case_schema.OPTIONAL_COLUMNS); blank: not given
+    "launch": "ejector (pushed by the ejectors) or rail (slid off a rail by its motor); blank: ejector",
+    "rail_length_ft": "a rail launch's rail, forward of the aft shoe's carriage place",
+    "detent_force_lbf": "the forward force at which the rail's detent lets the store go (blank: 0)",
+    "rail_friction": "the shoes' friction coefficient on the rail (blank: 0)",
+    "ignition_delay_s": "the store's motor lights this long after an ejector release (blank: it does not)",
+    "min_launcher_clearance_ft": "a rail launch's least distance to its launcher from the forward shoe's release on "
+                                 "(blank: 1 in)",
     # the resume keys
     "case_fingerprint": "hash of the case's inputs, model files and version (the resume key; blank: the machine "
                         "failed the case, a dead worker or files not written, and a re-run flies it again)",
@@ -109,6 +118,11 @@ def main(which: str) -> str:
         from storesep.studies.sweep import RESULT_COLUMNS
 
         return table(RESULT_COLUMNS, MEANING)
+    if which == "rail":
+        from storesep.release.criteria import LAUNCH_METRICS
+        from storesep.studies.cases import OPTIONAL_COLUMNS
+
+        return table(OPTIONAL_COLUMNS + LAUNCH_METRICS, MEANING)
     from storesep.studies.mc_config import INPUTS
     from storesep.studies.montecarlo import RUN_COLUMNS
 
@@ -116,7 +130,8 @@ def main(which: str) -> str:
 
 
 # The section of docs/outputs.md each table sits in, the first table after that heading.
-SECTIONS = {"trajectory": "### trajectory.csv", "results": "### results.csv", "runs": "### runs.csv"}
+SECTIONS = {"trajectory": "### trajectory.csv", "results": "### results.csv",
+            "rail": "#### The columns of powered and rail-launched stores", "runs": "### runs.csv"}
 
 
 def _span(doc: str, which: str) -> tuple[int, int]:
@@ -133,7 +148,7 @@ def documented(doc: str, which: str) -> str:
 
 
 def rewrite(doc: str) -> str:
-    """``doc`` with its three tables made from the code."""
+    """``doc`` with its tables made from the code."""
     for which in SECTIONS:
         start, end = _span(doc, which)
         doc = doc[:start] + main(which) + doc[end:]

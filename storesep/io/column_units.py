@@ -10,7 +10,8 @@ from __future__ import annotations
 SUFFIXES = (("_rad_s2", "rad/s²"), ("_ft_s2", "ft/s²"), ("_slugft2", "slug·ft²"), ("_rad_s", "rad/s"),
             ("_fps", "ft/s"), ("_lbf", "lbf"), ("_slug", "slug"), ("_deg", "deg"), ("_ft", "ft"), ("_in", "in"),
             ("_s", "s"), ("_g", "g"), ("_nz", "g"), ("nz", "g"), ("_nz_1s", "g"))
-DIMENSIONLESS = ("mach", "trim_throttle", "phase", "grid_outside", "contact", "run", "clearance_queries", "far_field_grid")
+DIMENSIONLESS = ("mach", "trim_throttle", "phase", "grid_outside", "contact", "run", "clearance_queries", "far_field_grid",
+                 "rail_friction")
 FLAGS = ("release_compensation",)  # True or False
 LOAD_FACTORS = ("nz", "ac_nz", "trim_nz")
 

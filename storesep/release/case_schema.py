@@ -38,7 +38,10 @@ class Field:
     API keyword (the unit in its suffix); ``kind`` float, str or bool; ``default`` what a case
     that does not say gets (None: absent unless given); ``xml`` where a scenario script gives it;
     ``rule`` the range of a number ("positive", "nonneg", "": any finite number), ``choices`` the
-    values of a text field ((): any); ``doc`` what it is."""
+    values of a text field ((): any); ``doc`` what it is; ``matrix`` whether a matrix, a [base]
+    table and the API's case dicts take it; ``always`` whether it is a results column of every
+    sweep (else only of a sweep in which a case gives it, and a case that does not say gets the
+    Scenario's default, not a value written into the case)."""
 
     name: str
     kind: type
@@ -47,7 +50,8 @@ class Field:
     doc: str
     rule: str = ""
     choices: tuple = ()
-    matrix: bool = True  # a key of a matrix, a [base] table and the API's case dicts (a results column)
+    matrix: bool = True
+    always: bool = True
 
     @property
     def storesep_attribute(self) -> tuple[str, str] | None:
@@ -106,7 +110,7 @@ FIELDS = (
           "positive"),
     Field("min_launcher_clearance_ft", float, 1.0 / 12.0, _CRIT.format("min_launcher_clearance_ft"),
           "a rail launch's least distance to its launcher from the forward shoe's release on, ft", "positive",
-          matrix=False),
+          always=False),
     Field("part_factor", float, 1.0, _CRIT.format("part_factor"), "safety factor on every part (ratio)",
           "positive"),
     Field("store_factor", float, 1.0, _CRIT.format("store_factor"), "safety factor on the store's boxes (ratio)",
@@ -117,25 +121,29 @@ FIELDS = (
     Field("store_model", str, defaults.STORE, "<store model>", "store model on the model search path"),
     Field("launch", str, "ejector", "<release launch>",
           "how the store leaves: pushed by the ejectors, or slid off a rail by its motor", choices=("ejector", "rail"),
-          matrix=False),
+          always=False),
     Field("rail_length_ft", float, None, "<release rail_length_ft>",
-          "a rail launch's rail, forward of the aft shoe's carriage place, ft", "positive", matrix=False),
+          "a rail launch's rail, forward of the aft shoe's carriage place, ft", "positive", always=False),
     Field("detent_force_lbf", float, 0.0, "<release detent_force_lbf>",
-          "the forward force at which a rail's detent lets the store go, lbf", "nonneg", matrix=False),
+          "the forward force at which a rail's detent lets the store go, lbf", "nonneg", always=False),
     Field("rail_friction", float, 0.0, "<release rail_friction>", "the shoes' friction coefficient on the rail",
-          "nonneg", matrix=False),
+          "nonneg", always=False),
     Field("ignition_delay_s", float, None, "<store ignition_delay_s>",
-          "the store's motor lights this long after the release (none: it does not), s", "nonneg", matrix=False),
+          "the store's motor lights this long after the release (none: it does not), s", "nonneg", always=False),
     Field("grid", str, "", "<store grid> (relative to the scenario's folder)",
           "grid database folder (relative to the file that names it; '' the station's own)"),
 )
 FIELD = {f.name: f for f in FIELDS}
-CASE_KEYS = {f.name: f.kind for f in FIELDS if f.matrix}  # key -> type, in the results table's column order
+CASE_KEYS = {f.name: f.kind for f in FIELDS if f.matrix}  # key -> type: what a matrix, [base] and the API take
+# The results table's input columns: those of every sweep, in this order, then those of the
+# powered and rail-launched stores, in a sweep in which a case gives one.
+INPUT_COLUMNS = tuple(f.name for f in FIELDS if f.matrix and f.always)
+OPTIONAL_COLUMNS = tuple(f.name for f in FIELDS if f.matrix and not f.always)
 CRITERIA_FLOATS = tuple(f.name for f in FIELDS if f.xml.startswith("<criteria") and f.kind is float
                         and f.name != "separation_distance_ft")
 # A case's defaults (the fields with one): what a matrix, a [base] table, the API and a scenario
 # script that do not say get.
-DEFAULTS = {f.name: f.default for f in FIELDS if f.default is not None and f.matrix}
+DEFAULTS = {f.name: f.default for f in FIELDS if f.default is not None and f.matrix and f.always}
 # What <storesep> may hold: element -> its attributes (anything else is refused: a misspelt
 # attribute would otherwise be ignored and the run flown on the default).
 STORESEP_SCHEMA = {e: tuple(f.storesep_attribute[1] for f in FIELDS if f.storesep_attribute
@@ -219,6 +227,13 @@ def check_value(src, where: str, key: str, value, front: str = "case"):
     return out if isinstance(value, list) else out[0]
 
 
+def _takes(f: Field) -> str:
+    """The case-inputs table's "matrix, [base], API" cell of a field."""
+    if not f.matrix:
+        return "no"
+    return "yes" if f.always else "yes (a results column of a sweep that gives it)"
+
+
 def fields_markdown() -> str:
     """The fields as a Markdown table (``python -m storesep.release.case_schema``; docs/case_inputs.md
     holds it, a test keeps the two equal)."""
@@ -244,7 +259,7 @@ def fields_markdown() -> str:
         default = ("" if f.default is None else f"{f.default:.6g}" if isinstance(f.default, float)
                    else repr(str(f.default)) if isinstance(f.default, str) else repr(f.default))
         rows.append(f"| `{f.name}` | {f.kind.__name__} | {default} | {allowed(f)} | `{f.xml}` | "
-                    f"{'yes' if f.matrix else 'no'} | {f.doc} |")
+                    f"{_takes(f)} | {f.doc} |")
     return "\n".join(rows) + "\n"
 
 

@@ -22,18 +22,39 @@ from pathlib import Path
 
 from storesep import __version__
 from storesep.errors import InputError
-from storesep.studies.cases import INPUT_COLUMNS, scenario_from_case
+from storesep.studies.cases import INPUT_COLUMNS, OPTIONAL_COLUMNS, scenario_from_case
 from storesep.studies.fingerprint import case_fingerprint
 from storesep.io.tables import has_header, output_folder
 from storesep.studies.batch import Batch, Table, listed, resume
 from storesep.io.atomic import write_or_refuse
 from storesep.io import study_folder
-from storesep.release.criteria import verdict_counts
+from storesep.release.criteria import LAUNCH_METRICS, verdict_counts
 from storesep.release.metrics import OUTCOME_COLUMNS, CaseResult, Outcome, Verdict
 
 # The results table: the case's inputs, what it produced (release/metrics.py's Outcome), and what
-# the row was computed from (storesep.studies.fingerprint), the resume guard.
+# the row was computed from (storesep.studies.fingerprint), the resume guard. A sweep whose cases
+# give a powered or rail-launched store's inputs has their columns too (result_columns).
 RESULT_COLUMNS = INPUT_COLUMNS + OUTCOME_COLUMNS + ("case_fingerprint",)
+
+
+def result_columns(cases: list[dict]) -> tuple[str, ...]:
+    """The results table's columns for ``cases``: RESULT_COLUMNS, with the OPTIONAL_COLUMNS some
+    case gives after the inputs and, when a case is a rail launch, the launch's metrics
+    (release/criteria.py's LAUNCH_METRICS) after the others."""
+    given = tuple(c for c in OPTIONAL_COLUMNS if any(case.get(c) is not None for case in cases))
+    rail = LAUNCH_METRICS if any(case.get("launch") == "rail" for case in cases) else ()
+    return INPUT_COLUMNS + given + OUTCOME_COLUMNS + rail + ("case_fingerprint",)
+
+
+def _row(result: CaseResult, columns) -> dict:
+    """A case's results row, unformatted: its values of ``columns`` (a results table's)."""
+    full = result.row("case_fingerprint", OUTCOME_COLUMNS + LAUNCH_METRICS)
+    return {c: full.get(c) for c in columns}
+
+
+def _inputs(case: dict) -> dict:
+    """A case's values of every input column a results table may have (None: not given)."""
+    return {k: case.get(k) for k in INPUT_COLUMNS + OPTIONAL_COLUMNS}
 
 
 def run_case(case: dict, out_dir: str | None = None, figures: bool = False, acmi: bool = False) -> CaseResult:
@@ -41,7 +62,7 @@ def run_case(case: dict, out_dir: str | None = None, figures: bool = False, acmi
     files go to out_dir/cases/<name>/ (``acmi``: release.acmi too)."""
     from storesep.release.coupler import failure_outcome, run_release
 
-    inputs = {k: case.get(k) for k in INPUT_COLUMNS}
+    inputs = _inputs(case)
     try:
         scn = scenario_from_case(case)
         res = run_release(scn)
@@ -77,7 +98,7 @@ def lost_row(job, reason: str) -> CaseResult:
     """The result of a case whose worker process died (storesep.parallel.forking.stream): failed,
     with the reason, and no fingerprint (a resumed sweep flies it again)."""
     case = job[0]
-    return CaseResult({k: case.get(k) for k in INPUT_COLUMNS}, Outcome.failed(reason), fingerprint="")
+    return CaseResult(_inputs(case), Outcome.failed(reason), fingerprint="")
 
 
 def fingerprint_of(case: dict) -> str:
@@ -128,7 +149,7 @@ def _claim(out: Path, results: Path, cases: list[dict]) -> dict:
     from storesep.studies.report import PLOTS
 
     ident = study_identity(cases)
-    ours = has_header(results, RESULT_COLUMNS)
+    ours = has_header(results, result_columns(cases))
     writes = [results, out / "sweep.json", out / "report" / "index.html"]
     writes += [out / "report" / f for f, *_ in PLOTS]
     writes += [out / "cases" / c["name"] for c in cases]
@@ -140,7 +161,7 @@ def _claim(out: Path, results: Path, cases: list[dict]) -> dict:
         return f"{record.get('cases', '?')} cases ({', '.join(record.get('first_cases', [])) or '?'}, ...)"
 
     study_folder.claim(out, "sweep", ours, writes, same, describe)
-    rows = {r["name"]: r for r in _table(out).recorded("results file")}
+    rows = {r["name"]: r for r in _table(out, cases).recorded("results file")}
     names = {c["name"] for c in cases}
     dropped = sorted(n for n in rows if n not in names)
     if dropped:  # a record of an older version names no cases: its rows speak for it
@@ -160,12 +181,12 @@ def run_sweep(cases: list[dict], out_dir, workers: int = 1, figures: bool = True
         return _run_locked(cases, out, workers, figures, progress, executor, acmi, lock, raw)
 
 
-def _table(out: Path) -> Table:
-    return Table(out / "results.csv", RESULT_COLUMNS, "case_fingerprint", "case row")
+def _table(out: Path, cases: list[dict]) -> Table:
+    return Table(out / "results.csv", result_columns(cases), "case_fingerprint", "case row")
 
 
 def _run_locked(cases, out: Path, workers, figures, progress, executor, acmi, lock, raw=None) -> list[dict]:
-    table = _table(out)
+    table = _table(out, cases)
     recorded = _claim(out, table.path, cases)
     lock.keep()
     fingerprints = {c["name"]: fingerprint_of(c) for c in cases}
@@ -189,7 +210,7 @@ def _run_locked(cases, out: Path, workers, figures, progress, executor, acmi, lo
         # Every case in a fresh child of this process, which holds untouched models (forked
         # directly: a Pool with maxtasksperchild=1 idles between cases); see runner.stream.
         for _ in batch.fly(_run_star, jobs, workers, executor, models=case_configurations(pending), lost=lost_row,
-                           row_of=lambda result: result.row("case_fingerprint")):
+                           row_of=lambda result: _row(result, table.columns)):
             pass
     ordered = batch.rewrite([c["name"] for c in cases], "matrix order")
     _write_record(out, {"storesep_version": __version__, **ident, "workers": workers,
