@@ -14,6 +14,7 @@ the cases finish, resumable, with a report folder at the end.
 
 from __future__ import annotations
 
+import csv
 import hashlib
 import json
 import sys
@@ -24,7 +25,7 @@ from storesep import __version__
 from storesep.errors import InputError
 from storesep.studies.cases import INPUT_COLUMNS, OPTIONAL_COLUMNS, scenario_from_case
 from storesep.studies.fingerprint import case_fingerprint
-from storesep.io.tables import has_header, output_folder
+from storesep.io.tables import output_folder, read_rows, write_csv_atomic
 from storesep.studies.batch import Batch, Table, listed, resume
 from storesep.io.atomic import write_or_refuse
 from storesep.io import study_folder
@@ -44,6 +45,10 @@ def result_columns(cases: list[dict]) -> tuple[str, ...]:
     given = tuple(c for c in OPTIONAL_COLUMNS if any(case.get(c) is not None for case in cases))
     rail = LAUNCH_METRICS if any(case.get("launch") == "rail" for case in cases) else ()
     return INPUT_COLUMNS + given + OUTCOME_COLUMNS + rail + ("case_fingerprint",)
+
+
+# Every column a sweep's results table may have, in their order there.
+ALL_COLUMNS = INPUT_COLUMNS + OPTIONAL_COLUMNS + OUTCOME_COLUMNS + LAUNCH_METRICS + ("case_fingerprint",)
 
 
 def _row(result: CaseResult, columns) -> dict:
@@ -149,7 +154,8 @@ def _claim(out: Path, results: Path, cases: list[dict]) -> dict:
     from storesep.studies.report import PLOTS
 
     ident = study_identity(cases)
-    ours = has_header(results, result_columns(cases))
+    columns = result_columns(cases)
+    held = _columns_held(results)
     writes = [results, out / "sweep.json", out / "report" / "index.html"]
     writes += [out / "report" / f for f, *_ in PLOTS]
     writes += [out / "cases" / c["name"] for c in cases]
@@ -160,14 +166,33 @@ def _claim(out: Path, results: Path, cases: list[dict]) -> dict:
     def describe(record):
         return f"{record.get('cases', '?')} cases ({', '.join(record.get('first_cases', [])) or '?'}, ...)"
 
-    study_folder.claim(out, "sweep", ours, writes, same, describe)
-    rows = {r["name"]: r for r in _table(out, cases).recorded("results file")}
+    study_folder.claim(out, "sweep", held is not None, writes, same, describe)
+    rows = {r["name"]: r for r in read_rows(results, held or columns, "results file")}
     names = {c["name"] for c in cases}
     dropped = sorted(n for n in rows if n not in names)
     if dropped:  # a record of an older version names no cases: its rows speak for it
         raise InputError(out, f"holds another sweep: its results.csv has cases this matrix lacks "
                               f"({listed(dropped)}); use another --output folder")
+    if held is not None and held != columns:
+        # A case edited to give or drop an optional input: the table takes this sweep's columns.
+        # Only that case's row had cells in a column that goes, and its fingerprint no longer
+        # matches, so it is flown again; every other row's new cells are blank, as when flown.
+        rows = {n: {c: r.get(c, "") for c in columns} for n, r in rows.items()}
+        write_csv_atomic(results, columns, [list(r.values()) for r in rows.values()])
     return rows
+
+
+def _columns_held(path: Path) -> tuple[str, ...] | None:
+    """The columns of the results table at ``path`` when a sweep of this version wrote it (every
+    sweep's columns, some of the optional ones, in ALL_COLUMNS' order); None otherwise."""
+    try:
+        with open(path, newline="", encoding="utf-8") as fh:
+            header = tuple(next(csv.reader(fh), ()))
+    except (OSError, UnicodeDecodeError, csv.Error):
+        return None
+    if set(RESULT_COLUMNS) <= set(header) and header == tuple(c for c in ALL_COLUMNS if c in header):
+        return header
+    return None
 
 
 def run_sweep(cases: list[dict], out_dir, workers: int = 1, figures: bool = True, progress: bool = True,

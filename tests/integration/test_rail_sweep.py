@@ -123,3 +123,39 @@ mach = { dist = "uniform", low = -0.02, high = 0.02 }
 """, encoding="utf-8")
     scn = base_scenario(read_config(config))
     assert (scn.launch, scn.rail_length_ft, scn.rail_friction) == ("rail", 8.0, 0.1)
+
+
+TWO_DROPS = """
+[defaults]
+store_model = "aam7"
+run_time_s = 0.3
+
+[[cases]]
+name = "a"
+station = "7"
+
+[[cases]]
+name = "b"
+station = "7"
+"""
+
+
+def test_a_case_edited_into_a_rail_launch_and_back_resumes(tmp_path, capsys):
+    """The table takes the edited matrix's columns: the edited case is flown again, the other
+    reused, and back to drops the file is the first one to the byte."""
+    first, edited = tmp_path / "drops.toml", tmp_path / "rail.toml"
+    first.write_text(TWO_DROPS, encoding="utf-8")
+    edited.write_text(TWO_DROPS.rstrip().removesuffix('station = "7"')
+                      + 'station = "9"\nlaunch = "rail"\nrail_length_ft = 8.0\n', encoding="utf-8")
+    out = tmp_path / "out"
+    run_sweep(read_matrix(first), out, figures=False, progress=False)
+    drops = (out / "results.csv").read_bytes()
+    capsys.readouterr()
+    for matrix in (edited, first):
+        cases = read_matrix(matrix)
+        run_sweep(cases, out, figures=False, progress=False)
+        assert "1 of 2 cases reused" in capsys.readouterr().err
+        header = next(csv.reader(open(out / "results.csv", newline="")))
+        assert tuple(header) == result_columns(cases)
+    assert (out / "results.csv").read_bytes() == drops
+
