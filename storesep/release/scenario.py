@@ -150,6 +150,9 @@ class Scenario:
         if (self.launch == "rail") != (self.rail_length_ft is not None):
             raise InputError(src, "rail_length_ft: expected with launch 'rail' only" if self.launch != "rail"
                              else "launch 'rail': expected rail_length_ft too")
+        if self.launch == "rail" and self.ejector_force_lbf:
+            given = ", ".join(f"ejector_{foot}_lbf" for foot in sorted(self.ejector_force_lbf))
+            raise InputError(src, f"{given} with launch 'rail': a rail launch has no ejector push (leave them out)")
         if self.launch == "rail" and self.ignition_delay_s is not None:
             raise InputError(src, f"ignition_delay_s = {self.ignition_delay_s:g} with launch 'rail': a rail-launched "
                                   "motor lights at the launch (leave ignition_delay_s out)")

@@ -116,6 +116,8 @@ def _run_locked(base, parameter, machs, altitudes_ft, lo, hi, tol, out, workers,
         table.path.unlink()  # an earlier version's search's, in a folder of ours: replaced, as before
 
     base_scn = scenario_from_case({**base, "name": base.get("name") or "envelope_base"})
+    if parameter == "ejector_ratio" and base_scn.launch == "rail":
+        raise InputError("--parameter", "ejector_ratio: the base case is a rail launch, which has no ejectors")
     models = configurations([base_scn])
     nominal_lbf = Nominal.read(base_scn).ejector_lbf if parameter == "ejector_ratio" else {}
     keys = [(float(m), float(a)) for a in altitudes_ft for m in machs]

@@ -108,10 +108,16 @@ def check_mass(src, flown: dict) -> None:
 
 
 def base_scenario(cfg: MonteCarloConfig):
+    """The base case's Scenario at the configuration's step; InputError naming the file when a
+    dispersion has nothing to act on (an ejector's of a rail launch)."""
     from storesep.studies.cases import scenario_from_case
     from storesep.release.scenario import read_scenario
 
     scn = read_scenario(cfg.base_script) if cfg.base_script else scenario_from_case(cfg.base_case)
+    ejector = [d.name for d in cfg.dispersions if d.name.startswith("ejector_")]
+    if scn.launch == "rail" and ejector:
+        raise InputError(cfg.source, f"[dispersions] {ejector[0]}: the base case is a rail launch, which has no "
+                                     "ejectors (leave the ejector dispersions out)")
     return scn.with_(dt_s=cfg.dt_s)
 
 

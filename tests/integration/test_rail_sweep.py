@@ -159,3 +159,42 @@ def test_a_case_edited_into_a_rail_launch_and_back_resumes(tmp_path, capsys):
         assert tuple(header) == result_columns(cases)
     assert (out / "results.csv").read_bytes() == drops
 
+
+def test_a_rail_launch_given_ejector_forces_is_one_line(tmp_path, capsys):
+    bad = tmp_path / "bad.toml"
+    bad.write_text(MATRIX.replace("rail_friction = 0.1\n", "rail_friction = 0.1\nejector_fwd_lbf = 2000\n"),
+                   encoding="utf-8")
+    assert main(["sweep", "--matrix", str(bad), "-o", str(tmp_path / "out"), "--no-figures"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "ejector_fwd_lbf" in err and "rail" in err, err
+
+
+def test_ejector_studies_of_a_rail_launch_are_refused(tmp_path):
+    from storesep.errors import InputError
+    from storesep.studies.envelope_releases import run_envelope
+    from storesep.studies.mc_config import read_config
+    from storesep.studies.montecarlo import base_scenario
+
+    config = tmp_path / "mc.toml"
+    config.write_text("""
+[montecarlo]
+seed = 1
+n = 2
+
+[base]
+name = "tip_mc"
+store_model = "aam7"
+station = "9"
+launch = "rail"
+rail_length_ft = 8.0
+
+[dispersions]
+ejector_fwd_lbf = { dist = "normal", sigma = 100 }
+""", encoding="utf-8")
+    with pytest.raises(InputError, match="ejector_fwd_lbf: the base case is a rail launch"):
+        base_scenario(read_config(config))
+    base = {"store_model": "aam7", "station": "9", "launch": "rail", "rail_length_ft": 8.0, "run_time_s": 0.3}
+    with pytest.raises(InputError, match="ejector_ratio: the base case is a rail launch"):
+        run_envelope(base, "ejector_ratio", [0.8], [10000.0], 0.0, 1.5, 0.02, tmp_path / "env", figures=False,
+                     progress=False)
+
