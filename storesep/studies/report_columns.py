@@ -46,6 +46,12 @@ def _has_value(rows, col) -> bool:
     return any(r.get(col) not in (None, "") for r in rows)
 
 
+def _same_in_every_row(rows, col) -> bool:
+    """Whether every row has the same value of ``col``, a blank (an input a case does not give)
+    counting as a value of its own."""
+    return len({"" if r.get(col) is None else str(r.get(col)) for r in rows}) == 1
+
+
 def _rank(col: str) -> int:
     """Order within a group: a verdict column by its pattern's place (the verdict first)."""
     patterns = next(g[2] for g in GROUPS if g[0] == "verdict")
@@ -55,12 +61,11 @@ def _rank(col: str) -> int:
 def column_groups(rows: list[dict]) -> dict[str, str]:
     """Column -> group id for the columns shown after the case's name: every key with a value in
     some row (HIDDEN aside), group by group in GROUPS' order: the inputs that vary over the cases
-    ("inputs"), those with one value in every case ("fixed"), then the outputs; the verdict
-    columns verdict first, the others in their results.csv order."""
+    or that some case leaves blank ("inputs"), those with one value in every case ("fixed"), then
+    the outputs; the verdict columns verdict first, the others in their results.csv order."""
     keys = [k for k in dict.fromkeys(k for r in rows for k in r) if k not in HIDDEN and k != "name"]
     present = [k for k in keys if k == "verdict" or _has_value(rows, k)]
-    varying = set(parameters(rows))
-    groups = {k: ("fixed" if group_of(k) == "inputs" and k not in varying else group_of(k)) for k in present}
+    groups = {k: ("fixed" if group_of(k) == "inputs" and _same_in_every_row(rows, k) else group_of(k)) for k in present}
     return {k: gid for gid, *_ in GROUPS
             for k in sorted((k for k in present if groups[k] == gid), key=_rank if gid == "verdict" else lambda k: 0)}
 

@@ -198,3 +198,12 @@ ejector_fwd_lbf = { dist = "normal", sigma = 100 }
         run_envelope(base, "ejector_ratio", [0.8], [10000.0], 0.0, 1.5, 0.02, tmp_path / "env", figures=False,
                      progress=False)
 
+
+def test_the_report_says_no_rail_input_of_every_case(swept):
+    """A rail input some case leaves blank is shown case by case, not said of every case."""
+    from storesep.studies.report_columns import column_groups
+
+    _, _, rows = swept
+    groups = column_groups(rows)
+    assert all(groups[c] == "inputs" for c in RAIL_INPUTS)
+    assert groups["store_model"] == "fixed"
