@@ -17,6 +17,10 @@ from storesep.release.coupler import run_release
 from storesep.release.scenario import read_scenario
 from storesep.studies.cases import read_matrix
 
+# Its tests take over ~5 s together (releases with the FCS and a subprocess): out of the quick loop,
+# python -m pytest -m "not slow" (tests/README.md).
+pytestmark = pytest.mark.slow
+
 SEED = SCRIPTS_DIR / "seed"
 # the largest roll rate and mass step (7 g, 20 kft), the largest ejector share (cruise), a 75 deg turn
 HARD = ("seed_pullup_m080_h20k_nz7", "seed_cruise_m080_h10k", "seed_turn_m090_h20k_phi75")

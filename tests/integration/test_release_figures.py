@@ -17,6 +17,10 @@ from storesep.plots import relative  # noqa: E402
 from storesep.plots import release as figures  # noqa: E402
 from storesep.plots._mpl import plt  # noqa: E402
 
+# Its tests take over ~5 s together (many releases drawn): out of the quick loop,
+# python -m pytest -m "not slow" (tests/README.md).
+pytestmark = pytest.mark.slow
+
 
 @pytest.fixture(scope="module")
 def res():
