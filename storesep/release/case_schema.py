@@ -139,6 +139,7 @@ CASE_KEYS = {f.name: f.kind for f in FIELDS if f.matrix}  # key -> type: what a 
 # powered and rail-launched stores, in a sweep in which a case gives one.
 INPUT_COLUMNS = tuple(f.name for f in FIELDS if f.matrix and f.always)
 OPTIONAL_COLUMNS = tuple(f.name for f in FIELDS if f.matrix and not f.always)
+RESULT_INPUTS = INPUT_COLUMNS + OPTIONAL_COLUMNS  # every input column a results table may have, in order
 CRITERIA_FLOATS = tuple(f.name for f in FIELDS if f.xml.startswith("<criteria") and f.kind is float
                         and f.name != "separation_distance_ft")
 # A case's defaults (the fields with one): what a matrix, a [base] table, the API and a scenario

@@ -13,12 +13,14 @@ from pathlib import Path
 from storesep.errors import InputError
 from storesep.io.names import check_name
 from storesep.io.tomlfile import read_toml
-from storesep.release.case_schema import CASE_KEYS, DEFAULTS, INPUT_COLUMNS, OPTIONAL_COLUMNS, check_value  # noqa: F401
+from storesep.release.case_schema import (CASE_KEYS, DEFAULTS, INPUT_COLUMNS, OPTIONAL_COLUMNS,  # noqa: F401
+                                          RESULT_INPUTS, check_value)
 from storesep.release.scenario import scenario_from_case  # the one builder, named here for the studies
 from storesep.trimming.seed import seed_table
 
 # CASE_KEYS (key -> type), DEFAULTS (a case's defaults), the results table's INPUT_COLUMNS (every
-# sweep's) and OPTIONAL_COLUMNS (a sweep's whose cases give them) and check_value (one key's checks)
+# sweep's), OPTIONAL_COLUMNS (a sweep's whose cases give them) and RESULT_INPUTS (both), and
+# check_value (one key's checks)
 # are release/case_schema.py's, scenario_from_case release/scenario.py's: the one input model every
 # front end reads through.
 

@@ -12,9 +12,7 @@ import fnmatch
 
 from storesep.io.column_units import unit
 from storesep.io.tables import number
-from storesep.studies.cases import INPUT_COLUMNS, OPTIONAL_COLUMNS
-
-INPUTS = INPUT_COLUMNS + OPTIONAL_COLUMNS  # every input a results table may have
+from storesep.studies.cases import RESULT_INPUTS
 
 HIDDEN = ("case_fingerprint",)  # the resume key: not for reading
 # (group id, its label, its patterns, shown when the page opens)
@@ -33,7 +31,7 @@ MARGIN_SUFFIXES = ("_ft", "_deg", "_rad_s")
 def group_of(col: str) -> str:
     """The id of the group column ``col`` belongs to (an input: "inputs"; column_groups tells
     the fixed ones apart)."""
-    if col in INPUTS:
+    if col in RESULT_INPUTS:
         return "inputs"
     # aircraft response before the catch-all "*"
     for gid, _, patterns, _ in sorted(GROUPS, key=lambda g: g[2] == ("*",)):
@@ -90,5 +88,5 @@ def margin_columns(rows: list[dict]) -> list[str]:
 def parameters(rows: list[dict]) -> list[str]:
     """The matrix's parameters: the input columns (the name aside) with more than one distinct
     value over the cases (a blank counts as none)."""
-    return [c for c in INPUTS if c != "name"
+    return [c for c in RESULT_INPUTS if c != "name"
             and len({str(r.get(c)) for r in rows if r.get(c) not in (None, "")}) > 1]

@@ -23,7 +23,7 @@ from pathlib import Path
 
 from storesep import __version__
 from storesep.errors import InputError
-from storesep.studies.cases import INPUT_COLUMNS, OPTIONAL_COLUMNS, scenario_from_case
+from storesep.studies.cases import INPUT_COLUMNS, OPTIONAL_COLUMNS, RESULT_INPUTS, scenario_from_case
 from storesep.studies.fingerprint import case_fingerprint
 from storesep.io.tables import output_folder, read_rows, write_csv_atomic
 from storesep.studies.batch import Batch, Table, listed, resume
@@ -48,7 +48,7 @@ def result_columns(cases: list[dict]) -> tuple[str, ...]:
 
 
 # Every column a sweep's results table may have, in their order there.
-ALL_COLUMNS = INPUT_COLUMNS + OPTIONAL_COLUMNS + OUTCOME_COLUMNS + LAUNCH_METRICS + ("case_fingerprint",)
+ALL_COLUMNS = RESULT_INPUTS + OUTCOME_COLUMNS + LAUNCH_METRICS + ("case_fingerprint",)
 
 
 def _row(result: CaseResult, columns) -> dict:
@@ -59,7 +59,7 @@ def _row(result: CaseResult, columns) -> dict:
 
 def _inputs(case: dict) -> dict:
     """A case's values of every input column a results table may have (None: not given)."""
-    return {k: case.get(k) for k in INPUT_COLUMNS + OPTIONAL_COLUMNS}
+    return {k: case.get(k) for k in RESULT_INPUTS}
 
 
 def run_case(case: dict, out_dir: str | None = None, figures: bool = False, acmi: bool = False) -> CaseResult:
