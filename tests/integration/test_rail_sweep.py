@@ -100,12 +100,7 @@ def test_a_rail_case_without_its_rail_is_one_line(tmp_path, capsys):
     assert not (tmp_path / "out" / "results.csv").exists()
 
 
-def test_a_monte_carlo_base_may_be_a_rail_launch(tmp_path):
-    from storesep.studies.mc_config import read_config
-    from storesep.studies.montecarlo import base_scenario
-
-    config = tmp_path / "mc.toml"
-    config.write_text("""
+RAIL_MC = """
 [montecarlo]
 seed = 1
 n = 2
@@ -119,9 +114,22 @@ rail_length_ft = 8.0
 rail_friction = 0.1
 
 [dispersions]
-mach = { dist = "uniform", low = -0.02, high = 0.02 }
-""", encoding="utf-8")
-    scn = base_scenario(read_config(config))
+{dispersion}
+"""
+
+
+def _rail_mc_base(tmp_path, dispersion: str):
+    """The base Scenario of a Monte Carlo of a wingtip rail launch with one ``dispersion`` line."""
+    from storesep.studies.mc_config import read_config
+    from storesep.studies.montecarlo import base_scenario
+
+    config = tmp_path / "mc.toml"
+    config.write_text(RAIL_MC.format(dispersion=dispersion), encoding="utf-8")
+    return base_scenario(read_config(config))
+
+
+def test_a_monte_carlo_base_may_be_a_rail_launch(tmp_path):
+    scn = _rail_mc_base(tmp_path, 'mach = { dist = "uniform", low = -0.02, high = 0.02 }')
     assert (scn.launch, scn.rail_length_ft, scn.rail_friction) == ("rail", 8.0, 0.1)
 
 
@@ -172,27 +180,9 @@ def test_a_rail_launch_given_ejector_forces_is_one_line(tmp_path, capsys):
 def test_ejector_studies_of_a_rail_launch_are_refused(tmp_path):
     from storesep.errors import InputError
     from storesep.studies.envelope_releases import run_envelope
-    from storesep.studies.mc_config import read_config
-    from storesep.studies.montecarlo import base_scenario
 
-    config = tmp_path / "mc.toml"
-    config.write_text("""
-[montecarlo]
-seed = 1
-n = 2
-
-[base]
-name = "tip_mc"
-store_model = "aam7"
-station = "9"
-launch = "rail"
-rail_length_ft = 8.0
-
-[dispersions]
-ejector_fwd_lbf = { dist = "normal", sigma = 100 }
-""", encoding="utf-8")
     with pytest.raises(InputError, match="ejector_fwd_lbf: the base case is a rail launch"):
-        base_scenario(read_config(config))
+        _rail_mc_base(tmp_path, 'ejector_fwd_lbf = { dist = "normal", sigma = 100 }')
     base = {"store_model": "aam7", "station": "9", "launch": "rail", "rail_length_ft": 8.0, "run_time_s": 0.3}
     with pytest.raises(InputError, match="ejector_ratio: the base case is a rail launch"):
         run_envelope(base, "ejector_ratio", [0.8], [10000.0], 0.0, 1.5, 0.02, tmp_path / "env", figures=False,
