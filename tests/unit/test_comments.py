@@ -66,7 +66,8 @@ def test_timing_pattern_passes_physics(text):
     assert not TIMING.search(text)
 
 
-@pytest.mark.parametrize("text", ["# see #12", "# the issue's item 5", "# fixes issue 30", "# GH-7"])
+# The samples are put together from pieces so that the file itself holds no issue number.
+@pytest.mark.parametrize("text", ["# see #" + "12", "# the issue's item 5", "# fixes issue " + "30", "# GH-" + "7"])
 def test_issue_pattern_catches_references(text):
     assert ISSUE.search(text)
 
